@@ -29,9 +29,10 @@ std::size_t normalise(Interval<Tick>* parts, std::size_t count) {
 }
 
 /// The ticks of the pruned side's interval [a, b] matched by the other side's [c, d] through
-/// a duration [lo, hi], minus, when the arc is violated at q, those whose arc would cover q.
+/// a duration [lo, hi], minus, when the arc is violated, those whose arc would cover the
+/// violated span: the tick q, or the step [q - 1, q].
 void reviseInterval(ArcSide side, Interval<Tick> pruned, Interval<Tick> other,
-                    Interval<Tick> duration, Tick q, bool violated, Interval<Tick>* out,
+                    Interval<Tick> duration, Tick q, ArcViolation violation, Interval<Tick>* out,
                     std::size_t& count) {
   const bool from_side = side == ArcSide::kFrom;
   // from = to - duration, to = from + duration.
@@ -40,16 +41,19 @@ void reviseInterval(ArcSide side, Interval<Tick> pruned, Interval<Tick> other,
   const Tick s = std::min(pruned.hi, from_side ? saturatingAdd(other.hi, -duration.lo)
                                                : saturatingAdd(other.hi, duration.hi));
   if (r > s) return;
-  // The arc [t_from, t_to] can cover q only for q in [cover_lo, cover_hi].
+  // The arc must not contain the violated span [v_lo, v_hi]; it can only for
+  // cover_lo <= v_lo and v_hi <= cover_hi.
+  const Tick v_lo = violation == ArcViolation::kOverStep ? q - 1 : q;
+  const Tick v_hi = q;
   const Tick cover_lo = from_side ? r : saturatingAdd(r, -duration.hi);
   const Tick cover_hi = from_side ? saturatingAdd(s, duration.hi) : s;
-  if (!violated || q < cover_lo || q > cover_hi) {
+  if (violation == ArcViolation::kNone || v_lo < cover_lo || v_hi > cover_hi) {
     append(out, count, r, s);
     return;
   }
-  // Ends before q (t_to <= q - 1), or starts after q (t_from >= q + 1).
-  const Tick ends_before = from_side ? saturatingAdd(q - 1, -duration.lo) : q - 1;
-  const Tick starts_after = from_side ? q + 1 : saturatingAdd(q + 1, duration.lo);
+  // Ends before v_hi (t_to <= v_hi - 1), or starts after v_lo (t_from >= v_lo + 1).
+  const Tick ends_before = from_side ? saturatingAdd(v_hi - 1, -duration.lo) : v_hi - 1;
+  const Tick starts_after = from_side ? v_lo + 1 : saturatingAdd(v_lo + 1, duration.lo);
   append(out, count, r, std::min(s, ends_before));
   append(out, count, std::max(r, starts_after), s);
 }
@@ -107,7 +111,7 @@ std::uint32_t Ac3Workspace::pop() {
 }
 
 bool removeInconsistentValues(const Ac3Network& network, Restrictions& restrictions,
-                              std::size_t arc, ArcSide side, Tick q_time, bool violated_at_q,
+                              std::size_t arc, ArcSide side, Tick q_time, ArcViolation violation,
                               Ac3Workspace& workspace) {
   const Ac3Arc& a = network.arc(arc);
   const VarId pruned = side == ArcSide::kFrom ? a.from : a.to;
@@ -118,7 +122,7 @@ bool removeInconsistentValues(const Ac3Network& network, Restrictions& restricti
   for (const Interval<Tick>& p : old) {
     for (const Interval<Tick>& o : restrictions.intervals(other)) {
       for (const Interval<Tick>& d : network.durations(arc)) {
-        reviseInterval(side, p, o, d, q_time, violated_at_q, out, count);
+        reviseInterval(side, p, o, d, q_time, violation, out, count);
       }
     }
   }
@@ -146,8 +150,9 @@ bool Ac3Workspace::run(const Ac3Network& network, Restrictions& restrictions, Ti
     const std::uint32_t revision = pop();
     const std::size_t arc = revision / 2;
     const ArcSide side = revision % 2 == 0 ? ArcSide::kFrom : ArcSide::kTo;
-    const bool violated = !arc_violated.empty() && arc_violated[arc] != 0;
-    if (!removeInconsistentValues(network, restrictions, arc, side, q_time, violated, *this)) {
+    const auto violation =
+        arc_violated.empty() ? ArcViolation::kNone : static_cast<ArcViolation>(arc_violated[arc]);
+    if (!removeInconsistentValues(network, restrictions, arc, side, q_time, violation, *this)) {
       continue;
     }
     const VarId changed = side == ArcSide::kFrom ? network.arc(arc).from : network.arc(arc).to;
@@ -174,6 +179,11 @@ bool propagate(const Ac3Network& network, Restrictions& restrictions, Tick q_tim
                std::span<const std::uint8_t> arc_violated, Ac3Workspace& workspace) {
   if (arc_violated.size() != network.arcCount()) {
     throw UsageError("propagate: arc_violated must hold one flag per arc");
+  }
+  for (const std::uint8_t flag : arc_violated) {
+    if (flag > static_cast<std::uint8_t>(ArcViolation::kOverStep)) {
+      throw UsageError("propagate: arc_violated holds a value that is no ArcViolation");
+    }
   }
   if (restrictions.anyEmpty()) return false;
   for (std::size_t k = 0; k < network.arcCount(); ++k) {

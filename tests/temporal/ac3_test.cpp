@@ -50,11 +50,11 @@ TEST(RemoveInconsistentValuesTest, KeepsSupportedTicksWhenTheArcHolds) {
   Restrictions r = net.initialRestrictions();
   r.set(arc.a, TickUnion(0, 30));
   r.set(arc.b, TickUnion(0, 20));
-  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 6, false, ws));
+  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 6, ArcViolation::kNone, ws));
   EXPECT_EQ(r.toUnion(arc.a), TickUnion(0, 18));  // [0 - 5, 20 - 2] & [0, 30]
-  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kTo, 6, false, ws));
+  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kTo, 6, ArcViolation::kNone, ws));
   EXPECT_EQ(r.toUnion(arc.b), TickUnion(2, 20));  // [0 + 2, 18 + 5] & [0, 20]
-  EXPECT_FALSE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 6, false, ws));
+  EXPECT_FALSE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 6, ArcViolation::kNone, ws));
 }
 
 TEST(RemoveInconsistentValuesTest, ViolatedArcMustNotCoverTheNodeTick) {
@@ -65,12 +65,27 @@ TEST(RemoveInconsistentValuesTest, ViolatedArcMustNotCoverTheNodeTick) {
   r.set(arc.a, TickUnion(0, 10));
   r.set(arc.b, TickUnion(0, 20));
   // from: [r, s] = [0, 10], q = 6 in [0, 15]: ends before ([0, 6 - 1 - 2]) or starts after.
-  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 6, true, ws));
+  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 6, ArcViolation::kAtTick, ws));
   EXPECT_EQ(r.toUnion(arc.a), (TickUnion{{0, 3}, {7, 10}}));
   // to, per from interval: [0, 3] gives [2, 8], of which t_to <= 5 ends before 6; [7, 10]
   // gives [9, 15], all starting after 6.
-  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kTo, 6, true, ws));
+  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kTo, 6, ArcViolation::kAtTick, ws));
   EXPECT_EQ(r.toUnion(arc.b), (TickUnion{{2, 5}, {9, 15}}));
+}
+
+TEST(RemoveInconsistentValuesTest, ViolatedStepMustNotLieInsideTheArc) {
+  OneArc arc(TickUnion(2, 5));
+  const Ac3Network net(arc.network);
+  Ac3Workspace ws(net);
+  Restrictions r = net.initialRestrictions();
+  r.set(arc.a, TickUnion(0, 10));
+  r.set(arc.b, TickUnion(0, 20));
+  // The step 5 -> 6 must not lie inside [t_from, t_to]: the arc ends by 5 (t_from <= 3) or
+  // starts at 6 or later; unlike a violated tick 6, t_from = 6 and t_to = 5 stay possible.
+  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 6, ArcViolation::kOverStep, ws));
+  EXPECT_EQ(r.toUnion(arc.a), (TickUnion{{0, 3}, {6, 10}}));
+  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kTo, 6, ArcViolation::kOverStep, ws));
+  EXPECT_EQ(r.toUnion(arc.b), (TickUnion{{2, 5}, {8, 15}}));
 }
 
 TEST(RemoveInconsistentValuesTest, ViolationOutsideTheCoverRangeChangesNothing) {
@@ -81,9 +96,9 @@ TEST(RemoveInconsistentValuesTest, ViolationOutsideTheCoverRangeChangesNothing) 
   r.set(arc.a, TickUnion(10, 12));
   r.set(arc.b, TickUnion(12, 17));
   // Cover range of from is [10, 12 + 5]: q = 9 and q = 18 lie outside, q = 13 does not.
-  EXPECT_FALSE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 9, true, ws));
-  EXPECT_FALSE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 18, true, ws));
-  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 13, true, ws));
+  EXPECT_FALSE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 9, ArcViolation::kAtTick, ws));
+  EXPECT_FALSE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 18, ArcViolation::kAtTick, ws));
+  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 13, ArcViolation::kAtTick, ws));
   EXPECT_EQ(r.toUnion(arc.a), TickUnion(10, 10));  // only t_from = 10 can end by 12 < 13
 }
 
@@ -94,7 +109,7 @@ TEST(RemoveInconsistentValuesTest, EachDurationDisjunctSupportsItsOwnTicks) {
   Restrictions r = net.initialRestrictions();
   r.set(arc.a, TickUnion(0, 100));
   r.set(arc.b, TickUnion(20, 21));
-  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 0, false, ws));
+  EXPECT_TRUE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 0, ArcViolation::kNone, ws));
   EXPECT_EQ(r.toUnion(arc.a), (TickUnion{{9, 11}, {19, 20}}));
 }
 
@@ -106,7 +121,7 @@ TEST(RemoveInconsistentValuesTest, SplitsBeyondCapacityStayInsideTheOldRestricti
   r.set(arc.a, TickUnion(0, 10));
   r.set(arc.b, TickUnion(0, 10));
   // [0, 4] u [6, 10] needs two intervals: with capacity 1 it stays [0, 10] (sound).
-  EXPECT_FALSE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 5, true, ws));
+  EXPECT_FALSE(removeInconsistentValues(net, r, 0, ArcSide::kFrom, 5, ArcViolation::kAtTick, ws));
   EXPECT_EQ(r.toUnion(arc.a), TickUnion(0, 10));
 }
 
@@ -145,6 +160,7 @@ TEST(Ac3Test, EmptyRestrictionDiscardsTheNode) {
   // Violated at 0, where the arc always starts: no assignment survives.
   EXPECT_FALSE(propagate(net, child, 0, std::vector<std::uint8_t>{1}, ws));
   EXPECT_THROW(propagate(net, child, 0, std::vector<std::uint8_t>{}, ws), UsageError);
+  EXPECT_THROW(propagate(net, child, 0, std::vector<std::uint8_t>{3}, ws), UsageError);
 }
 
 TEST(Ac3Test, RevisionCapStopsCreepAroundAnInconsistentCycle) {
@@ -161,19 +177,21 @@ TEST(Ac3Test, RevisionCapStopsCreepAroundAnInconsistentCycle) {
   EXPECT_EQ(ws.revisions(), 100U);
 }
 
-/// Random flags, one per arc, each set with probability p.
+/// Random ArcViolation flags, one per arc, each set with probability p (at a tick or over a
+/// step, equally likely).
 std::vector<std::uint8_t> randomFlags(Rng& rng, std::size_t count, double p) {
   std::vector<std::uint8_t> flags(count);
-  for (auto& f : flags) f = rng.bernoulli(p) ? 1 : 0;
+  for (auto& f : flags) f = rng.bernoulli(p) ? (rng.bernoulli(0.5) ? 1 : 2) : 0;
   return flags;
 }
 
-/// Whether no violated arc's [t_from, t_to] covers q.
+/// Whether no violated arc's [t_from, t_to] contains its violated span: q, or [q - 1, q].
 bool avoidsViolatedArcs(const TemporalNetwork& network, const std::vector<Tick>& t, Tick q,
                         const std::vector<std::uint8_t>& violated) {
   for (std::size_t k = 0; k < violated.size(); ++k) {
     const Duration& d = network.durations()[k];
-    if (violated[k] && t[d.from] <= q && q <= t[d.to]) return false;
+    const Tick span_lo = violated[k] == 2 ? q - 1 : q;
+    if (violated[k] && t[d.from] <= span_lo && q <= t[d.to]) return false;
   }
   return true;
 }
@@ -195,7 +213,8 @@ void expectFixpoint(const Ac3Network& net, const Restrictions& r, Tick q,
   for (std::size_t k = 0; k < net.arcCount(); ++k) {
     for (ArcSide side : {ArcSide::kFrom, ArcSide::kTo}) {
       Restrictions copy = r;
-      EXPECT_FALSE(removeInconsistentValues(net, copy, k, side, q, violated[k] != 0, ws))
+      EXPECT_FALSE(removeInconsistentValues(net, copy, k, side, q,
+                                            static_cast<ArcViolation>(violated[k]), ws))
           << "trial " << trial << " arc " << k;
     }
   }
@@ -253,7 +272,7 @@ TEST(Ac3AllocationTest, PropagationAllocatesNothing) {
     pruned += ok && !(child == parent) ? 1 : 0;
     child = parent;
     propagate(net, child, ws);
-    removeInconsistentValues(net, child, 3, ArcSide::kTo, q, true, ws);
+    removeInconsistentValues(net, child, 3, ArcSide::kTo, q, ArcViolation::kAtTick, ws);
   }
   const std::size_t after = stratagem::testing::allocationCount();
   EXPECT_EQ(after, before);

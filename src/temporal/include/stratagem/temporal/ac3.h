@@ -19,6 +19,15 @@ namespace stratagem::temporal {
 /// backward tree can use the same code on reversed arcs.
 enum class ArcSide : std::uint8_t { kFrom, kTo };
 
+/// How an arc's constraints fail at a new tree node at tick q, and so which arc spans its
+/// restriction must exclude. Stored as a std::uint8_t in propagate()'s arc_violated flags.
+enum class ArcViolation : std::uint8_t {
+  kNone = 0,      ///< its constraints hold: nothing is pruned
+  kAtTick = 1,    ///< a state constraint fails at q: the arc must not contain the tick q
+  kOverStep = 2,  ///< a motion constraint (a held-still group) fails on the step q - 1 -> q:
+                  ///< the arc must not contain both q - 1 and q
+};
+
 /// One arc: t_to - t_from must lie in one of its duration intervals.
 struct Ac3Arc {
   VarId from;                  ///< earlier variable
@@ -84,7 +93,7 @@ class Ac3Workspace {
 
  private:
   friend bool removeInconsistentValues(const Ac3Network&, Restrictions&, std::size_t, ArcSide, Tick,
-                                       bool, Ac3Workspace&);
+                                       ArcViolation, Ac3Workspace&);
   friend bool propagate(const Ac3Network&, Restrictions&, Ac3Workspace&);
   friend bool propagate(const Ac3Network&, Restrictions&, Tick, std::span<const std::uint8_t>,
                         Ac3Workspace&);
@@ -105,13 +114,15 @@ class Ac3Workspace {
 };
 
 /// Remove-Inconsistent-Values for one arc side: keeps of the pruned side's restriction the
-/// ticks some tick of the other side matches through some duration interval. When
-/// `violated_at_q`, the arc's domain constraints fail at the tick q_time, so it must not cover
-/// it: kept ticks are those of an arc that ends before q_time or starts after it (fig. 8).
+/// ticks some tick of the other side matches through some duration interval. When the arc is
+/// violated at the tick q_time (kAtTick), it must not cover it: kept ticks are those of an arc
+/// that ends before q_time or starts after it (fig. 8). When violated over the step
+/// q_time - 1 -> q_time (kOverStep), kept are those of an arc that ends by q_time - 1 or starts
+/// at q_time or later.
 /// Results beyond capacity merge their closest intervals (a sound over-approximation).
 /// Returns whether the restriction changed.
 bool removeInconsistentValues(const Ac3Network& network, Restrictions& restrictions,
-                              std::size_t arc, ArcSide side, Tick q_time, bool violated_at_q,
+                              std::size_t arc, ArcSide side, Tick q_time, ArcViolation violation,
                               Ac3Workspace& workspace);
 
 /// Plain AC-3: revises every arc side until fixpoint. Returns false when a restriction became
@@ -120,10 +131,11 @@ bool removeInconsistentValues(const Ac3Network& network, Restrictions& restricti
 bool propagate(const Ac3Network& network, Restrictions& restrictions, Ac3Workspace& workspace);
 
 /// AC-3 for a new tree node at tick q_time: first revises both sides of every arc with
-/// arc_violated[k] != 0 (its domain constraints fail at the node's configuration), then every
-/// side that depends on a change, until fixpoint. `restrictions` should be the parent's (at
-/// its fixpoint). Returns false when a restriction became empty: discard the node.
-/// Allocation-free. Throws UsageError when arc_violated.size() != arcCount().
+/// arc_violated[k] != 0 (an ArcViolation: its constraints fail at the node's configuration or
+/// on the step to it), then every side that depends on a change, until fixpoint.
+/// `restrictions` should be the parent's (at its fixpoint). Returns false when a restriction
+/// became empty: discard the node. Allocation-free. Throws UsageError when
+/// arc_violated.size() != arcCount() or a flag is no ArcViolation.
 bool propagate(const Ac3Network& network, Restrictions& restrictions, Tick q_time,
                std::span<const std::uint8_t> arc_violated, Ac3Workspace& workspace);
 
