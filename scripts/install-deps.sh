@@ -14,6 +14,7 @@ packages=(
   libz3-dev                                 # a second oracle in the temporal tests
   liburdfdom-dev                            # robot: URDF parsing
   libfcl-dev libassimp-dev                  # robot: collision checking, STL/DAE meshes
+  libompl-dev                               # planning: baselines (projected RRTConnect), GNAT nearest neighbours
   liborocos-kdl-dev                         # robot: the kinematics oracle of the tests
   dart-doc                                  # third-party test robots (Barrett WAM, KUKA KR5)
   graphviz                                  # `stratagem dot -o FILE.svg`

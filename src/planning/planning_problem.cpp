@@ -1,0 +1,272 @@
+#include "stratagem/planning/planning_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "stratagem/constraints/newton_projector.h"
+#include "stratagem/constraints/rgd_projector.h"
+#include "stratagem/core/error.h"
+#include "stratagem/robot/kinematics.h"
+#include "stratagem/strategy/node_splitting.h"
+
+namespace stratagem::planning {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+constraints::RegionShape toShape(strategy::RegionType type) {
+  switch (type) {
+    case strategy::RegionType::kBox:
+      return constraints::RegionShape::kBox;
+    case strategy::RegionType::kSphere:
+      return constraints::RegionShape::kSphere;
+    case strategy::RegionType::kCylinder:
+      return constraints::RegionShape::kCylinder;
+    case strategy::RegionType::kCone:
+      return constraints::RegionShape::kCone;
+  }
+  throw UsageError("unknown region type");
+}
+
+/// The planner's own reading of a strategy constraint (validation keeps its own: DESIGN.md).
+constraints::ConstraintSpec toSpec(const strategy::DomainConstraint& c) {
+  const double box_scale = c.region.box_in_degrees ? kDegree : 1.0;
+  constraints::ConstraintSpec spec;
+  spec.object = c.object;
+  spec.quantity = c.quantity;
+  spec.region.shape = toShape(c.region.type);
+  spec.region.min = Eigen::Map<const Eigen::VectorXd>(
+                        c.region.min.data(), static_cast<Eigen::Index>(c.region.min.size())) *
+                    box_scale;
+  spec.region.max = Eigen::Map<const Eigen::VectorXd>(
+                        c.region.max.data(), static_cast<Eigen::Index>(c.region.max.size())) *
+                    box_scale;
+  spec.region.radius = c.region.radius;
+  spec.region.z = c.region.z;
+  spec.region.half_angle = {c.region.half_angle_deg.lo * kDegree,
+                            c.region.half_angle_deg.hi * kDegree};
+  spec.frame = c.region.frame;
+  spec.offset = c.region.offset.toIsometry();
+  spec.where = c.where;
+  return spec;
+}
+
+/// Resolves a constraint; a region that cannot be instantiated (an empty cone) is bad input.
+constraints::DomainConstraint resolve(const robot::RobotModel& robot, const robot::Scene& scene,
+                                      const strategy::DomainConstraint& c) {
+  try {
+    return constraints::DomainConstraint(robot, scene, toSpec(c));
+  } catch (const UsageError& e) {
+    throw InputError(c.where, std::string("region cannot be used: ") + e.what(), "region",
+                     strategy::toShortString(c));
+  }
+}
+
+bool isSensorQuantity(Quantity q) { return q == Quantity::kForce || q == Quantity::kTorque; }
+
+void requireIn(double value, double lo, double hi, const char* name) {
+  if (!(value >= lo && value <= hi)) {
+    throw UsageError(std::string("planner parameter ") + name + " = " + std::to_string(value) +
+                     " must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+}
+
+/// The inverted network of a backward tree: variables 0 and `target` swapped, arcs reversed,
+/// no windows.
+temporal::TemporalNetwork invertedNetwork(const temporal::TemporalNetwork& forward,
+                                          temporal::VarId target) {
+  auto swap = [target](temporal::VarId v) { return v == 0 ? target : v == target ? 0 : v; };
+  temporal::TemporalNetwork inverted(forward.name(target));
+  for (temporal::VarId v = 1; v < forward.variableCount(); ++v) {
+    inverted.addVariable(forward.name(swap(v)));
+  }
+  for (const temporal::Duration& d : forward.durations()) {
+    inverted.addDuration(swap(d.to), swap(d.from), d.allowed);
+  }
+  return inverted;
+}
+
+}  // namespace
+
+void checkParameters(const PlannerParameters& p) {
+  requireIn(p.tick_seconds, 1e-6, 10.0, "tick_seconds");
+  requireIn(p.velocity_scale, 1e-6, 1.0, "velocity_scale");
+  requireIn(p.max_step, 1e-6, 1.0, "max_step");
+  requireIn(p.constrained_sample_probability, 0.0, 1.0, "constrained_sample_probability");
+  requireIn(p.goal_sample_probability, 0.0, 1.0, "goal_sample_probability");
+  requireIn(p.max_extend_steps, 1, 1e7, "max_extend_steps");
+  if (p.goal_test_node_cap == 0)
+    throw UsageError("planner parameter goal_test_node_cap must be > 0");
+  makeProjector(p.projector);
+}
+
+std::unique_ptr<constraints::Projector> makeProjector(const std::string& name) {
+  if (name == "newton") return std::make_unique<constraints::NewtonProjector>();
+  if (name == "rgd") return std::make_unique<constraints::RgdProjector>();
+  throw UsageError("unknown projector '" + name + "' (expected newton or rgd)");
+}
+
+PlanningProblem::PlanningProblem(const robot::RobotModel& robot, const robot::Scene& scene,
+                                 const strategy::StrategyGraph& strategy, Eigen::VectorXd start,
+                                 const PlannerParameters& parameters)
+    : robot_(robot),
+      scene_(scene),
+      parameters_(parameters),
+      strategy_(strategy),
+      start_(std::move(start)),
+      collision_(robot, scene) {
+  if (strategy.hasSubStrategies()) {
+    throw UsageError("PlanningProblem: expand the strategy's sub-strategies first");
+  }
+  if (start_.size() != robot.dof()) {
+    throw UsageError("PlanningProblem: the start has " + std::to_string(start_.size()) +
+                     " values, the robot " + std::to_string(robot.dof()) + " joints");
+  }
+  checkParameters(parameters_);
+  projector_ = makeProjector(parameters_.projector);
+  graph_ = strategy::splitNodeConstraints(strategy_);
+  mapping_ = strategy::toTemporalNetwork(graph_, parameters_.tick_seconds);
+  target_ = static_cast<temporal::VarId>(graph_.nodes.size() - 1);
+  forward_ = std::make_unique<temporal::Ac3Network>(mapping_.network);
+  backward_ = std::make_unique<temporal::Ac3Network>(invertedNetwork(mapping_.network, target_));
+  for (const auto& id : mapping_.node_of_variable) {
+    original_node_.emplace_back(strategy::originalNodeId(id));
+  }
+  compileArcs();
+  compileOrdering();
+  compileStepLimits();
+}
+
+temporal::VarId PlanningProblem::backwardVariable(temporal::VarId v) const {
+  return v == 0 ? target_ : v == target_ ? 0 : v;
+}
+
+void PlanningProblem::compileArcs() {
+  const auto dof = static_cast<std::size_t>(robot_.dof());
+  movable_.assign(dof, 0);
+  arcs_.resize(graph_.arcs.size());
+  for (std::size_t k = 0; k < graph_.arcs.size(); ++k) {
+    const strategy::Arc& source = graph_.arcs[k];
+    ArcModel& arc = arcs_[k];
+    const temporal::Duration& d = mapping_.network.durations()[k];
+    arc.from = d.from;
+    arc.to = d.to;
+    arc.max_duration = d.allowed.empty() ? 0 : d.allowed.intervals().back().hi;
+    arc.describe = mapping_.duration_sources[k].describe();
+    for (const auto& c : source.constraints) {
+      if (isSensorQuantity(c.quantity)) {
+        unchecked_.push_back("arc " + source.from + " -> " + source.to + ": " +
+                             strategy::toShortString(c));
+        continue;
+      }
+      arc.constraints.push_back(resolve(robot_, scene_, c));
+      arc.projectable = arc.projectable || arc.constraints.back().isProjectable();
+    }
+    arc.set = constraints::ConstraintSet(arc.constraints);
+    arc.restricts_motion = source.moving.has_value();
+    arc.movable.assign(dof, arc.restricts_motion ? 0 : 1);
+    if (arc.restricts_motion) {
+      try {
+        const auto mask = constraints::JointMask::ofGroups(robot_, *source.moving);
+        for (int i : mask.indices()) arc.movable[static_cast<std::size_t>(i)] = 1;
+      } catch (const UsageError& e) {
+        throw InputError(source.where, e.what(), "moving");
+      }
+    }
+    for (std::size_t i = 0; i < dof; ++i) movable_[i] |= arc.movable[i];
+    if (arc.to == target_) {
+      for (const auto& c : arc.constraints) goal_set_.add(c);
+    }
+  }
+}
+
+void PlanningProblem::compileOrdering() {
+  const std::size_t n = graph_.nodes.size();
+  // reach[i * n + j]: node j is reachable from node i (i itself included).
+  std::vector<std::uint8_t> reach(n * n, 0);
+  for (std::size_t i = 0; i < n; ++i) reach[i * n + i] = 1;
+  // Variables are in `nodes` order but arcs need not go forward in it: iterate to a fixpoint.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const ArcModel& arc : arcs_) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!reach[i * n + arc.from]) continue;
+        for (std::size_t j = 0; j < n; ++j) {
+          if (reach[arc.to * n + j] && !reach[i * n + j]) {
+            reach[i * n + j] = 1;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  const std::size_t m = arcs_.size();
+  ordered_.assign(m * m, 0);
+  for (std::size_t a = 0; a < m; ++a) {
+    for (std::size_t b = 0; b < m; ++b) {
+      ordered_[a * m + b] =
+          (reach[arcs_[a].to * n + arcs_[b].from] || reach[arcs_[b].to * n + arcs_[a].from]) ? 1
+                                                                                             : 0;
+    }
+  }
+}
+
+void PlanningProblem::compileStepLimits() {
+  step_limits_.resize(robot_.dof());
+  const Eigen::VectorXd& velocity = robot_.velocityLimits();
+  for (Eigen::Index i = 0; i < robot_.dof(); ++i) {
+    const double v = velocity[i];
+    const bool limited = std::isfinite(v) && v > 0;
+    step_limits_[i] = limited ? std::min(parameters_.max_step,
+                                         parameters_.velocity_scale * v * parameters_.tick_seconds)
+                              : parameters_.max_step;
+  }
+}
+
+FlagWorkspace::FlagWorkspace(const PlanningProblem& problem)
+    : data(problem.robot()),
+      constraint(problem.robot()),
+      value(std::max<Eigen::Index>(16, problem.robot().dof())),
+      error(std::max<Eigen::Index>(16, problem.robot().dof())) {}
+
+void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
+                      const Eigen::VectorXd* previous, std::span<std::uint8_t> flags,
+                      FlagWorkspace& workspace) {
+  const robot::RobotModel& robot = problem.robot();
+  robot::forwardKinematics(robot, workspace.data, q);
+  constraints::EvaluationContext context;
+  if (previous != nullptr) {
+    context.previous = previous;
+    context.dt = problem.parameters().tick_seconds;
+  }
+  for (std::size_t k = 0; k < problem.arcCount(); ++k) {
+    const ArcModel& arc = problem.arc(k);
+    std::uint8_t f = 0;
+    for (const auto& c : arc.constraints) {
+      auto value = workspace.value.head(c.dimension());
+      auto error = workspace.error.head(c.errorDimension());
+      if (!c.evaluate(robot, workspace.data, context, workspace.constraint, value, error)) {
+        f |= kArcStateViolated;
+        break;
+      }
+    }
+    if (arc.restricts_motion && previous != nullptr) {
+      for (Eigen::Index i = 0; i < q.size(); ++i) {
+        if (!arc.movable[static_cast<std::size_t>(i)] && q[i] != (*previous)[i]) {
+          f |= kArcStepViolated;
+          break;
+        }
+      }
+    }
+    flags[k] = f;
+  }
+}
+
+temporal::ArcViolation toViolation(std::uint8_t flags) {
+  if (flags & kArcStateViolated) return temporal::ArcViolation::kAtTick;
+  if (flags & kArcStepViolated) return temporal::ArcViolation::kOverStep;
+  return temporal::ArcViolation::kNone;
+}
+
+}  // namespace stratagem::planning
