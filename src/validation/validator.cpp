@@ -24,6 +24,8 @@ struct Span {
   double to = 0;                           ///< seconds
   std::string where;                       ///< "arc A -> B" or "node N"
   std::vector<CheckedConstraint> checked;  ///< evaluated at every sample in the span
+  std::vector<int> held;                   ///< configuration indices that hold still
+  Eigen::VectorXd held_value;              ///< the configuration at `from` (`held` not empty)
 };
 
 bool isSensorQuantity(strategy::Quantity quantity) {
@@ -61,6 +63,27 @@ Span makeSpan(double from, double to, std::string where,
   return span;
 }
 
+/// The configuration indices that hold still on `arc`: none without `moving`, else every one
+/// that no listed group moves. InputError at the arc (key "moving") for an unknown group.
+std::vector<int> heldIndices(const strategy::Arc& arc, const robot::RobotModel& robot) {
+  if (!arc.moving) return {};
+  std::vector<bool> moves(robot.dof(), false);
+  for (const std::string& group : *arc.moving) {
+    const std::vector<int>* indices = robot.findGroup(group);
+    if (indices == nullptr)
+      throw InputError(arc.where,
+                       "arc " + arc.from + " -> " + arc.to +
+                           " moves a group that is no manipulator or hand of robot '" +
+                           robot.name() + "'",
+                       "moving", group);
+    for (const int i : *indices) moves[i] = true;
+  }
+  std::vector<int> held;
+  for (int i = 0; i < robot.dof(); ++i)
+    if (!moves[i]) held.push_back(i);
+  return held;
+}
+
 std::vector<Span> makeSpans(const strategy::StrategyGraph& strategy, const robot::RobotModel& robot,
                             const robot::Scene& scene, const Trajectory& trajectory,
                             std::vector<std::string>& skipped) {
@@ -69,10 +92,14 @@ std::vector<Span> makeSpans(const strategy::StrategyGraph& strategy, const robot
     const double t = nodeTime(trajectory, node.id);
     spans.push_back(makeSpan(t, t, "node " + node.id, node.constraints, robot, scene, skipped));
   }
-  for (const auto& arc : strategy.arcs)
-    spans.push_back(makeSpan(nodeTime(trajectory, arc.from), nodeTime(trajectory, arc.to),
-                             "arc " + arc.from + " -> " + arc.to, arc.constraints, robot, scene,
-                             skipped));
+  for (const auto& arc : strategy.arcs) {
+    Span span =
+        makeSpan(nodeTime(trajectory, arc.from), nodeTime(trajectory, arc.to),
+                 "arc " + arc.from + " -> " + arc.to, arc.constraints, robot, scene, skipped);
+    span.held = heldIndices(arc, robot);
+    if (!span.held.empty()) span.held_value = trajectory.at(span.from);
+    spans.push_back(std::move(span));
+  }
   return spans;
 }
 
@@ -206,18 +233,24 @@ std::vector<double> sampleTimes(const robot::RobotModel& robot, const robot::Sce
   return times;
 }
 
-/// The check of one sample: limits, collisions, the constraints of the spans containing it.
+/// The name of the active joint at configuration index i.
+const std::string& jointName(const robot::RobotModel& robot, int i) {
+  return robot.joints()[robot.activeJoints()[i]].name;
+}
+
+/// The check of one sample: limits, collisions, then per span containing it the held-still
+/// joints and the constraints.
 class SampleChecker {
  public:
   SampleChecker(const robot::RobotModel& robot, const robot::Scene& scene,
-                const std::vector<Span>& spans, double tolerance)
+                const std::vector<Span>& spans, const ValidationOptions& options)
       : robot_(robot),
         collision_(robot, scene),
         collision_data_(collision_),
         data_(robot),
         workspace_(robot),
         spans_(spans),
-        tolerance_(tolerance) {}
+        options_(options) {}
 
   /// The first violation at (t, q); previous is the sample before, or null at the first one.
   std::optional<Violation> check(double t, const Eigen::VectorXd& q,
@@ -226,8 +259,10 @@ class SampleChecker {
     robot::forwardKinematics(robot_, data_, q);
     if (auto v = checkCollision(t)) return v;
     const constraints::EvaluationContext context{previous, previous ? dt : 0.0, {}};
+    const double tolerance = options_.time_tolerance_s;
     for (const auto& span : spans_) {
-      if (t < span.from - tolerance_ || t > span.to + tolerance_) continue;
+      if (t < span.from - tolerance || t > span.to + tolerance) continue;
+      if (auto v = checkHeld(t, span, q)) return v;
       for (const auto& c : span.checked)
         if (auto v = checkConstraint(t, span, c, context)) return v;
     }
@@ -240,7 +275,17 @@ class SampleChecker {
       const double over = std::max(robot_.lowerLimits()[j] - q[j], q[j] - robot_.upperLimits()[j]);
       if (over > 0)
         return Violation{ViolationKind::kJointLimit, t, "",
-                         "joint limit of " + robot_.joints()[robot_.activeJoints()[j]].name, over};
+                         "joint limit of " + jointName(robot_, j), over};
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Violation> checkHeld(double t, const Span& span, const Eigen::VectorXd& q) const {
+    for (const int i : span.held) {
+      const double deviation = std::abs(q[i] - span.held_value[i]);
+      if (deviation > options_.hold_tolerance_rad)
+        return Violation{ViolationKind::kHeldStill, t, span.where,
+                         "joint " + jointName(robot_, i) + " held still", deviation};
     }
     return std::nullopt;
   }
@@ -258,7 +303,8 @@ class SampleChecker {
                                            const constraints::EvaluationContext& context) {
     Eigen::VectorXd value(c.constraint.dimension());
     Eigen::VectorXd error(c.constraint.errorDimension());
-    if (c.constraint.evaluate(robot_, data_, context, workspace_, value, error))
+    if (c.constraint.evaluate(robot_, data_, context, workspace_, value, error) ||
+        error.norm() <= options_.constraint_tolerance)
       return std::nullopt;
     return Violation{ViolationKind::kConstraint, t, span.where, c.what, error.norm()};
   }
@@ -269,7 +315,41 @@ class SampleChecker {
   robot::RobotData data_;
   constraints::ConstraintWorkspace workspace_;
   const std::vector<Span>& spans_;
-  double tolerance_;
+  ValidationOptions options_;
+};
+
+/// The velocity limits of the trajectory's segments, checked in time order.
+class VelocityChecker {
+ public:
+  VelocityChecker(const robot::RobotModel& robot, const Trajectory& trajectory,
+                  const ValidationOptions& options)
+      : robot_(robot), points_(trajectory.points), options_(options) {}
+
+  /// The first violation among the segments not checked yet that start at or before t.
+  std::optional<Violation> checkUpTo(double t) {
+    for (; next_ + 1 < points_.size() && points_[next_].t <= t + options_.time_tolerance_s; ++next_)
+      if (auto v = checkSegment(points_[next_], points_[next_ + 1])) return v;
+    return std::nullopt;
+  }
+
+ private:
+  std::optional<Violation> checkSegment(const TrajectoryPoint& a, const TrajectoryPoint& b) const {
+    const double dt = b.t - a.t;
+    for (int i = 0; i < robot_.dof(); ++i) {
+      const double limit = robot_.velocityLimits()[i];
+      if (!std::isfinite(limit) || limit <= 0) continue;
+      const double speed = std::abs(b.q[i] - a.q[i]) / dt;
+      if (speed > limit * (1 + options_.velocity_tolerance))
+        return Violation{ViolationKind::kVelocityLimit, a.t, "",
+                         "velocity limit of " + jointName(robot_, i), speed - limit};
+    }
+    return std::nullopt;
+  }
+
+  const robot::RobotModel& robot_;
+  const std::vector<TrajectoryPoint>& points_;
+  ValidationOptions options_;
+  std::size_t next_ = 0;  ///< the first segment not checked yet
 };
 
 }  // namespace
@@ -288,6 +368,10 @@ std::string toString(ViolationKind kind) {
       return "collision";
     case ViolationKind::kConstraint:
       return "constraint";
+    case ViolationKind::kHeldStill:
+      return "held_still";
+    case ViolationKind::kVelocityLimit:
+      return "velocity_limit";
   }
   return "unknown";
 }
@@ -301,7 +385,8 @@ ValidationReport validate(const strategy::StrategyGraph& strategy, const robot::
   const std::vector<Span> spans = makeSpans(strategy, robot, scene, trajectory, report.skipped);
   report.violation = checkTimes(strategy, trajectory, options.time_tolerance_s);
   if (report.violation) return report;
-  SampleChecker checker(robot, scene, spans, options.time_tolerance_s);
+  SampleChecker checker(robot, scene, spans, options);
+  VelocityChecker velocities(robot, trajectory, options);
   Eigen::VectorXd previous;
   double previous_t = 0;
   for (const double t : sampleTimes(robot, scene, trajectory, spans, options)) {
@@ -309,6 +394,7 @@ ValidationReport validate(const strategy::StrategyGraph& strategy, const robot::
     report.violation =
         checker.check(t, q, report.samples > 0 ? &previous : nullptr, t - previous_t);
     ++report.samples;
+    if (!report.violation) report.violation = velocities.checkUpTo(t);
     if (report.violation) return report;
     previous = q;
     previous_t = t;

@@ -1,4 +1,5 @@
-// `stratagem check` end to end: a stationary trajectory at the kitchen's start configuration.
+// `stratagem check` end to end: a trajectory at the kitchen's start configuration, standing
+// still or moving one joint.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -12,11 +13,14 @@ using Json = nlohmann::json;
 
 const std::string kData = std::string(STRATAGEM_SOURCE_DIR) + "/data/";
 
-/// A strategy for the bimanual robot in the kitchen: start -> end in [1, 10] s, the Cup upright.
-std::string strategyYaml() {
+/// A strategy for the bimanual robot in the kitchen: start -> end in [1, 10] s, the Cup upright;
+/// `moving` is the arc's `moving:` list as YAML, none when empty.
+std::string strategyYaml(const std::string& moving = "") {
   return "strategy: upright\nrobot: " + kData + "robots/bimanual_lwr.yaml\nscene: " + kData +
          "scenes/kitchen.yaml\nnodes:\n  - id: start\n  - id: end\n    time: [0, 5]\n"
-         "arcs:\n  - from: start\n    to: end\n    duration: [1, 10]\n    constraints:\n"
+         "arcs:\n  - from: start\n    to: end\n    duration: [1, 10]\n" +
+         (moving.empty() ? "" : "    moving: " + moving + "\n") +
+         "    constraints:\n"
          "      - {object: Cup, quantity: axis_z, region: {type: cone, frame: world, "
          "half_angle_deg: [0, 10]}}\n";
 }
@@ -34,11 +38,23 @@ Json stationary(double end_s) {
           {"node_times", {{"start", 0.0}, {"end", end_s}}}};
 }
 
+/// `trajectory` with a point inserted before its last one: at `t_s`, joint `index` (a
+/// configuration index) `delta` radians away from the first point.
+Json withPoint(Json trajectory, double t_s, int index, double delta) {
+  Json q = trajectory["points"][0]["q"];
+  q[index] = q[index].get<double>() + delta;
+  auto& points = trajectory["points"];
+  points.insert(points.end() - 1, Json{{"t", t_s}, {"q", q}});
+  return trajectory;
+}
+
 class CheckCliTest : public ::testing::Test {
  protected:
-  /// Runs `stratagem check` on the strategy and this trajectory.
-  RunResult check(const Json& trajectory, const std::string& extra = "") {
-    const auto strategy = dir_.write("upright.yaml", strategyYaml());
+  /// Runs `stratagem check` on the strategy (with `moving`, see strategyYaml) and this
+  /// trajectory.
+  RunResult check(const Json& trajectory, const std::string& extra = "",
+                  const std::string& moving = "") {
+    const auto strategy = dir_.write("upright.yaml", strategyYaml(moving));
     const auto file = dir_.write("t.trajectory.json", trajectory.dump());
     return runStratagem("check '" + strategy.string() + "' '" + file.string() + "' " + extra);
   }
@@ -69,6 +85,46 @@ TEST_F(CheckCliTest, NodeOutsideItsWindowExitsOne) {
   const RunResult text = check(stationary(6.0));
   EXPECT_EQ(text.exit_code, 1);
   EXPECT_NE(text.out.find("invalid at t = 6 s: node end"), std::string::npos) << text.out;
+}
+
+TEST_F(CheckCliTest, JointOutsideTheMovingGroupsMustHoldStill) {
+  const Json drifting = withPoint(stationary(2.0), 1.0, 0, 0.01);  // left_joint_1, in H1
+  EXPECT_EQ(check(drifting, "--json", "[H1]").exit_code, 0);
+  const RunResult run = check(drifting, "--json", "[H2, G1]");
+  ASSERT_EQ(run.exit_code, 1) << run.err;
+  const Json violation = Json::parse(run.out).at("violation");
+  EXPECT_EQ(violation.at("kind"), "held_still");
+  EXPECT_EQ(violation.at("where"), "arc start -> end");
+  EXPECT_EQ(violation.at("what"), "joint left_joint_1 held still");
+  EXPECT_GT(violation.at("time").get<double>(), 0.0);
+  EXPECT_LE(violation.at("time").get<double>(), 1.0);
+  const RunResult text = check(drifting, "", "[H2, G1]");
+  EXPECT_NE(text.out.find(": arc start -> end: joint left_joint_1 held still (by "),
+            std::string::npos)
+      << text.out;
+}
+
+TEST_F(CheckCliTest, TooFastSegmentExitsOne) {
+  // left_joint_5 (limit about 3.56 rad/s): out by 0.1 rad in 1 s, back in 0.01 s
+  const Json fast = withPoint(withPoint(stationary(2.0), 1.0, 4, 0.1), 1.01, 4, 0.0);
+  const RunResult run = check(fast, "--json");
+  ASSERT_EQ(run.exit_code, 1) << run.err;
+  const Json violation = Json::parse(run.out).at("violation");
+  EXPECT_EQ(violation.at("kind"), "velocity_limit");
+  EXPECT_EQ(violation.at("time").get<double>(), 1.0);
+  EXPECT_EQ(violation.at("what"), "velocity limit of left_joint_5");
+  EXPECT_GT(violation.at("amount").get<double>(), 5.0);
+  const RunResult text = check(fast);
+  EXPECT_NE(text.out.find("invalid at t = 1 s: velocity limit of left_joint_5 (by "),
+            std::string::npos)
+      << text.out;
+}
+
+TEST_F(CheckCliTest, UnknownMovingGroupExitsTwo) {
+  const RunResult run = check(stationary(2.0), "", "[H1, H7]");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("upright.yaml"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("key 'moving', value 'H7'"), std::string::npos) << run.err;
 }
 
 TEST_F(CheckCliTest, BadInputExitsTwo) {

@@ -1,5 +1,7 @@
 #include "validation_fixture.h"
 
+#include <algorithm>
+
 #include "stratagem/constraints/domain_constraint.h"
 
 namespace stratagem::test {
@@ -41,7 +43,8 @@ strategy::DomainConstraint cupUpright() {
 ValidationFixture::ValidationFixture()
     : robot_(robot::RobotModel::load(kSource + "/data/robots/bimanual_lwr.yaml")),
       scene_(robot::loadScene(kSource + "/data/scenes/kitchen.yaml")),
-      start_(robot::startConfiguration(robot_, scene_)) {
+      start_(robot::startConfiguration(robot_, scene_)),
+      cup_start_(cupPosition(robot_, scene_, start_)) {
   strategy_.name = "test";
   strategy_.nodes = {{"start", {}, {}, {}, {}},
                      {"mid", TimeUnion(0.0, 5.0), {cupUpright()}, {}, {}},
@@ -50,7 +53,7 @@ ValidationFixture::ValidationFixture()
   first.from = "start";
   first.to = "mid";
   first.duration = TimeUnion(0.0, 10.0);
-  first.constraints = {cupBox(cupPosition(robot_, scene_, start_))};
+  first.constraints = {cupBox(cup_start_)};
   strategy::Arc second;
   second.from = "mid";
   second.to = "end";
@@ -71,6 +74,14 @@ nlohmann::json ValidationFixture::toJson(const validation::Trajectory& trajector
           {"joint_names", trajectory.joint_names},
           {"points", points},
           {"node_times", trajectory.node_times}};
+}
+
+int ValidationFixture::index(const std::string& joint) const {
+  const std::vector<std::string> names = robot_.jointNames();
+  const auto it = std::find(names.begin(), names.end(), joint);
+  if (it != names.end()) return static_cast<int>(it - names.begin());
+  ADD_FAILURE() << "no active joint " << joint;
+  return 0;
 }
 
 }  // namespace stratagem::test

@@ -20,10 +20,13 @@ class ValidationFixture : public ::testing::Test {
 
   /// The trajectory as FORMATS.md JSON.
   nlohmann::json toJson(const validation::Trajectory& trajectory) const;
+  /// The configuration index of an active joint (fails the test, and gives 0, for another name).
+  int index(const std::string& joint) const;
 
   robot::RobotModel robot_;
   robot::Scene scene_;
-  Eigen::VectorXd start_;  ///< the scene's start configuration
+  Eigen::VectorXd start_;      ///< the scene's start configuration
+  Eigen::Vector3d cup_start_;  ///< the Cup's world position at start_
   /// start -> mid ([0, 10] s, Cup position within 5 cm of its start) -> end ([0, 10] s);
   /// mid in the window [0, 5] with the Cup upright (10 degrees).
   strategy::StrategyGraph strategy_;

@@ -156,6 +156,127 @@ TEST_F(ValidatorTest, ForceConstraintsAreSkipped) {
   EXPECT_EQ(report.skipped[0].rfind("arc mid -> end: ", 0), 0u);
 }
 
+TEST_F(ValidatorTest, JointOutsideTheMovingGroupsDriftsOnTheArc) {
+  strategy_.arcs[1].moving = std::vector<std::string>{"H2"};  // mid -> end, over [2, 4] s
+  trajectory_.points[1].q[index("left_joint_5")] += 0.01;     // start -> mid lets it move
+  trajectory_.points[3].q[index("left_joint_5")] += 0.01;     // but not mid -> end
+  const auto report = validation::validate(strategy_, robot_, scene_, trajectory_);
+  ASSERT_FALSE(report.valid());
+  EXPECT_EQ(report.violation->kind, ViolationKind::kHeldStill) << report.violation->what;
+  EXPECT_EQ(validation::toString(report.violation->kind), "held_still");
+  EXPECT_EQ(report.violation->where, "arc mid -> end");
+  EXPECT_EQ(report.violation->what, "joint left_joint_5 held still");
+  EXPECT_GT(report.violation->time, 2.0);
+  EXPECT_LE(report.violation->time, 3.0);
+  EXPECT_NEAR(report.violation->amount, 0.01 * (report.violation->time - 2.0), 1e-12);
+}
+
+TEST_F(ValidatorTest, HandJointOutsideTheMovingGroupsIsHeldStill) {
+  strategy_.arcs[0].moving = std::vector<std::string>{"H1", "H2", "G2"};  // start -> mid
+  trajectory_.points[1].q[index("left_index_abd")] += 1e-5;               // in G1
+  const auto report = validation::validate(strategy_, robot_, scene_, trajectory_);
+  ASSERT_FALSE(report.valid());
+  EXPECT_EQ(report.violation->kind, ViolationKind::kHeldStill);
+  EXPECT_EQ(report.violation->where, "arc start -> mid");
+  EXPECT_EQ(report.violation->what, "joint left_index_abd held still");
+  EXPECT_GT(report.violation->time, 0.0);
+  EXPECT_LE(report.violation->time, 1.0);
+}
+
+TEST_F(ValidatorTest, MovingOnlyTheAllowedGroupsIsValid) {
+  strategy_.arcs[0].moving = std::vector<std::string>{};  // start -> mid: nothing moves
+  strategy_.arcs[1].moving = std::vector<std::string>{"H1", "G2"};
+  trajectory_.points[3].q[index("left_joint_7")] += 0.3;
+  trajectory_.points[3].q[index("right_index_med")] -= 0.05;  // opens a finger a little
+  trajectory_.points[1].q[index("left_joint_7")] += 0.5e-6;   // within hold_tolerance_rad
+  const auto report = validation::validate(strategy_, robot_, scene_, trajectory_);
+  EXPECT_TRUE(report.valid()) << report.violation->what << " at " << report.violation->time;
+}
+
+TEST_F(ValidatorTest, UnknownMovingGroupIsAnInputError) {
+  strategy_.arcs[1].moving = std::vector<std::string>{"H1", "H3"};
+  try {
+    validation::validate(strategy_, robot_, scene_, trajectory_);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "moving");
+    EXPECT_EQ(e.value(), "H3");
+    EXPECT_NE(e.problem().find("mid -> end"), std::string::npos) << e.problem();
+  }
+}
+
+TEST_F(ValidatorTest, ConstraintErrorsWithinTheToleranceHold) {
+  auto& box_max = strategy_.arcs[0].constraints[0].region.max;  // the Cup's 5 cm box
+  box_max[0] = cup_start_.x() - 5e-5;                           // the Cup stands 5e-5 m outside
+  EXPECT_TRUE(validation::validate(strategy_, robot_, scene_, trajectory_).valid());
+  validation::ValidationOptions exact;
+  exact.constraint_tolerance = 0;
+  EXPECT_FALSE(validation::validate(strategy_, robot_, scene_, trajectory_, exact).valid());
+  box_max[0] = cup_start_.x() - 1e-3;
+  const auto report = validation::validate(strategy_, robot_, scene_, trajectory_);
+  ASSERT_FALSE(report.valid());
+  EXPECT_EQ(report.violation->kind, ViolationKind::kConstraint);
+  EXPECT_EQ(report.violation->where, "arc start -> mid");
+  EXPECT_EQ(report.violation->time, 0.0);
+  EXPECT_NEAR(report.violation->amount, 1e-3, 1e-9);
+}
+
+/// Inserts, between the points at 2 s and 3 s, a point at 2.5 s where `joint` is `delta` away
+/// from the start and a point `back_s` later back at the start.
+void addExcursion(validation::Trajectory& trajectory, int joint, double delta, double back_s) {
+  validation::TrajectoryPoint out = trajectory.points[2];
+  out.t = 2.5;
+  out.q[joint] += delta;
+  validation::TrajectoryPoint back = trajectory.points[2];
+  back.t = 2.5 + back_s;
+  trajectory.points.insert(trajectory.points.begin() + 3, {out, back});
+}
+
+TEST_F(ValidatorTest, TooFastSegmentExceedsTheVelocityLimit) {
+  const int joint = index("left_joint_5");
+  const double limit = robot_.velocityLimits()[joint];
+  ASSERT_TRUE(std::isfinite(limit));
+  addExcursion(trajectory_, joint, 0.1, 0.1 / (2 * limit));  // back at twice the limit
+  const auto report = validation::validate(strategy_, robot_, scene_, trajectory_);
+  ASSERT_FALSE(report.valid());
+  EXPECT_EQ(report.violation->kind, ViolationKind::kVelocityLimit) << report.violation->what;
+  EXPECT_EQ(validation::toString(report.violation->kind), "velocity_limit");
+  EXPECT_EQ(report.violation->time, 2.5);
+  EXPECT_EQ(report.violation->where, "");
+  EXPECT_EQ(report.violation->what, "velocity limit of left_joint_5");
+  EXPECT_NEAR(report.violation->amount, limit, 1e-9);
+}
+
+TEST_F(ValidatorTest, SegmentBelowTheVelocityLimitIsValid) {
+  const int joint = index("left_joint_5");
+  const double limit = robot_.velocityLimits()[joint];
+  addExcursion(trajectory_, joint, 0.1, 0.1 / (0.5 * limit));  // back at half the limit
+  const auto report = validation::validate(strategy_, robot_, scene_, trajectory_);
+  EXPECT_TRUE(report.valid()) << report.violation->what;
+  validation::TrajectoryPoint& back = trajectory_.points[4];
+  back.t = 2.5 + 0.1 / limit;  // exactly at the limit
+  EXPECT_TRUE(validation::validate(strategy_, robot_, scene_, trajectory_).valid());
+}
+
+TEST_F(ValidatorTest, ViolationsAreReportedInTimeOrder) {
+  addExcursion(trajectory_, index("left_joint_5"), 0.1, 0.01);  // out from 2 s, back too fast
+  const auto fast = validation::validate(strategy_, robot_, scene_, trajectory_);
+  ASSERT_FALSE(fast.valid());
+  EXPECT_EQ(fast.violation->kind, ViolationKind::kVelocityLimit);
+  EXPECT_EQ(fast.violation->time, 2.5);
+  strategy_.arcs[1].moving = std::vector<std::string>{"H2"};  // it must hold still from 2 s
+  const auto held = validation::validate(strategy_, robot_, scene_, trajectory_);
+  ASSERT_FALSE(held.valid());
+  EXPECT_EQ(held.violation->kind, ViolationKind::kHeldStill);
+  EXPECT_GT(held.violation->time, 2.0);
+  EXPECT_LT(held.violation->time, 2.5);
+  trajectory_.points[1].q[index("right_joint_1")] += 0.4;  // the Cup leaves its box before 1 s
+  const auto early = validation::validate(strategy_, robot_, scene_, trajectory_);
+  ASSERT_FALSE(early.valid());
+  EXPECT_EQ(early.violation->kind, ViolationKind::kConstraint);
+  EXPECT_LT(early.violation->time, 1.0);
+}
+
 TEST(ConstraintConversionTest, ConvertsDegreesToRadians) {
   strategy::DomainConstraint c;
   c.object = "Cup";

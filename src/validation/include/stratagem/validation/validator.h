@@ -1,7 +1,8 @@
 #pragma once
 /// @file The independent check of a trajectory against an expanded strategy: node times,
-/// windows, durations, and at dense samples joint limits, collisions and every arc's and
-/// node's domain constraints.
+/// windows, durations; at dense samples joint limits, collisions, the joints an arc's `moving`
+/// groups leave held still, and every arc's and node's domain constraints; between consecutive
+/// trajectory points the joints' velocity limits.
 ///
 /// Sampling: between consecutive points the path is linear in joint space, cut into steps in
 /// which no revolute joint moves more than max_revolute_step_rad, no prismatic joint more than
@@ -26,21 +27,46 @@ struct ValidationOptions {
   double max_prismatic_step_m = 0.01;                   ///< 1 cm per sample step
   double max_cartesian_step_m = 0.01;  ///< no geometry point moves more per sample step
   double time_tolerance_s = 1e-9;      ///< slack on windows and durations
+  /// A constraint counts as violated at a sample only when its error norm (as
+  /// DomainConstraint::evaluate gives it: metres and radians mixed) exceeds this. Planners
+  /// project onto region boundaries, and linear joint-space interpolation between two points
+  /// on a boundary can leave a region by ~1e-5 (the constrained value moves on a curve between
+  /// them), so an exact check would reject valid plans.
+  double constraint_tolerance = 1e-4;
+  /// How far a joint outside an arc's `moving` groups may deviate from its value at the arc's
+  /// t_from: radians (metres for prismatic joints).
+  double hold_tolerance_rad = 1e-6;
+  /// Relative slack on velocity limits: |dq_i| / dt may reach (1 + this) times the limit.
+  double velocity_tolerance = 1e-6;
 };
 
 /// What a violation is about.
-enum class ViolationKind { kNodeTime, kWindow, kDuration, kJointLimit, kCollision, kConstraint };
+enum class ViolationKind {
+  kNodeTime,       ///< a node time outside the trajectory's time span
+  kWindow,         ///< a node time outside the node's window
+  kDuration,       ///< t_to - t_from of an arc outside its duration
+  kJointLimit,     ///< a joint outside its position limits
+  kCollision,      ///< a contact of the robot, a held object or the scene
+  kConstraint,     ///< a node's or arc's domain constraint
+  kHeldStill,      ///< a joint outside an arc's `moving` groups moved on the arc
+  kVelocityLimit,  ///< a joint faster than its URDF velocity limit between two points
+};
 
-/// The name of a violation kind ("window", "joint_limit", ...).
+/// The name of a violation kind ("window", "joint_limit", "held_still", "velocity_limit", ...).
 std::string toString(ViolationKind kind);
 
 /// The first thing found wrong.
 struct Violation {
   ViolationKind kind = ViolationKind::kConstraint;  ///< what is violated
-  double time = 0;                                  ///< seconds, where it is violated
+  /// Seconds, where it is violated; for a velocity limit, the start of the segment.
+  double time = 0;
   std::string where;  ///< "arc A -> B", "node N" or "" (limits and collisions)
-  std::string what;   ///< the constraint in short form, "joint limit of J", "collision A <-> B"
-  double amount = 0;  ///< error norm or distance beyond the limit (0 for a contact)
+  /// The constraint in short form, "joint limit of J", "collision A <-> B", "joint J held
+  /// still", "velocity limit of J".
+  std::string what;
+  /// Seconds beyond a window or duration, the error norm of a constraint, rad (m) beyond a
+  /// joint limit or away from the held value, rad/s (m/s) over a velocity limit; 0 for a contact.
+  double amount = 0;
 };
 
 /// The result of a check.
@@ -59,12 +85,24 @@ struct ValidationReport {
 std::vector<double> motionReach(const robot::RobotModel& robot, const robot::Scene& scene);
 
 /// Checks `trajectory` against `strategy` (expanded: UsageError when it has sub-strategies).
-/// Throws InputError for a node without a time in node_times (key "node_times") and for a
-/// constraint that does not resolve against robot and scene. Force and torque constraints are
-/// listed in `skipped`, not evaluated. Node times (inside the trajectory), windows and durations
-/// are checked first, in the strategy's order; then the samples in time order, each for joint
-/// limits, collision, then constraints. Stops at the first violation. A collision's amount is 0
-/// (penetration depth is not computed).
+/// Throws InputError for a node without a time in node_times (key "node_times"), for a group in
+/// an arc's `moving` that is neither a manipulator nor a hand of `robot` (at the arc, key
+/// "moving", value the group) and for a constraint that does not resolve against robot and
+/// scene. Force and torque constraints are listed in `skipped`, not evaluated.
+///
+/// Order: node times (inside the trajectory), windows and durations first, in the strategy's
+/// order; then the samples in time order, each for joint limits, collision, then for every span
+/// containing it (nodes, then arcs, in the strategy's order) the held-still joints and the
+/// constraints; after each sample, the velocity limits of the trajectory segments that start
+/// at or before it (so a segment starting at t is checked after the sample at t and before any
+/// later one). Stops at the first violation. A collision's amount is 0 (penetration depth is
+/// not computed).
+///
+/// Held still: on an arc with `moving`, every configuration index that no listed group moves
+/// (RobotModel::findGroup; mimic joints follow their leaders and are not checked themselves)
+/// must stay within hold_tolerance_rad of its value at t_from. Velocity: per segment k -> k + 1 and
+/// configuration index i with a finite positive velocity limit v_i, |q_i(k + 1) - q_i(k)| /
+/// (t_(k + 1) - t_k) <= v_i (1 + velocity_tolerance).
 ValidationReport validate(const strategy::StrategyGraph& strategy, const robot::RobotModel& robot,
                           const robot::Scene& scene, const Trajectory& trajectory,
                           const ValidationOptions& options = {});
