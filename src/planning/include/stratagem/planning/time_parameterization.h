@@ -1,0 +1,66 @@
+#pragma once
+/// @file Time parameterisation of a solved plan within joint velocity and acceleration limits,
+/// keeping the strategy's temporal constraints.
+///
+/// Events are the distinct ticks where some node sits, in order. Each segment of the path
+/// between two consecutive events is timed rest to rest (a forward/backward pass on the path
+/// speed over the piecewise-linear path, see the .cpp), which gives its shortest duration D_i.
+/// The event times then come from a disjunctive temporal problem: per event an arrival and a
+/// departure time (the robot holds still between them), depart_i + D_i <= arrive_(i+1), every
+/// node's time between the arrival and departure of its event, and the strategy's windows and
+/// durations; its earliest solution is taken. A segment is then stretched uniformly to fill
+/// depart_i .. arrive_(i+1) (slower keeps every limit).
+///
+/// Why holding is safe: the geometric path is that of the plan, each node at its event's
+/// configuration, so every arc covers the same piece of path as in the proven plan. An arc whose
+/// interval contains a hold covered the event tick in the plan, and the hold repeats that tick's
+/// configuration: its domain constraints hold there, and no joint moves (held-still joints
+/// included). Velocity constraints are the exception: re-timing changes the speeds they bound,
+/// so a plan with one keeps the tick timing.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "stratagem/planning/planner.h"
+#include "stratagem/planning/planning_problem.h"
+
+namespace stratagem::planning {
+
+/// Options of parameterizeTime().
+struct TimeOptions {
+  /// Fraction of each joint's URDF velocity limit the timed path may use, in (0, 1]. Joints
+  /// without a finite positive limit are bounded by acceleration alone.
+  double velocity_scale = 1.0;
+  /// Joint acceleration limits, rad/s^2 (m/s^2 for prismatic joints): one value for every
+  /// configuration index, or one per index. Each > 0.
+  std::vector<double> acceleration_limits = {4.0};
+  /// Resolution of the event times in the temporal problem, seconds (> 0): segment durations
+  /// are rounded up to it and lower bounds of the strategy's windows and durations up, upper
+  /// bounds down.
+  double time_quantum = 1e-4;
+  /// Most search nodes of the temporal problem (> 0).
+  std::uint64_t search_node_cap = 100000;
+};
+
+/// The outcome of parameterizeTime().
+struct TimeParameterization {
+  TimedPath path;  ///< the timed path (the plan's tick timing when the limits cannot be kept)
+  /// Whether `path` keeps the acceleration limits (velocity limits hold in either case, as far
+  /// as the plan's step limits keep them).
+  bool within_acceleration_limits = false;
+  std::string message;  ///< why the tick timing was kept, empty otherwise
+};
+
+/// The plan's path timed within the velocity and acceleration limits of `options` (see the
+/// file comment). Velocities and accelerations are those of the waypoints by finite
+/// differences: (q_(k+1) - q_k) / (t_(k+1) - t_k) per segment, and the change of that between
+/// two segments over half their summed duration (the robot at rest before the first point
+/// and after the last). When the temporal problem has no solution (an upper bound too tight
+/// for the limits) or stays undecided, or an arc bounds a velocity, returns toTimedPath(solved)
+/// with within_acceleration_limits false and the reason. Pre-condition: solved.solved() for
+/// `problem` (UsageError otherwise, and for options out of range).
+TimeParameterization parameterizeTime(const PlanningProblem& problem, const Plan& solved,
+                                      const TimeOptions& options = {});
+
+}  // namespace stratagem::planning

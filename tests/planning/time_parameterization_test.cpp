@@ -1,0 +1,158 @@
+#include "stratagem/planning/time_parameterization.h"
+
+#include <gtest/gtest.h>
+
+#include "hand_made_plan.h"
+#include "planning_support.h"
+#include "stratagem/core/error.h"
+#include "stratagem/planning/shortcut.h"
+
+namespace stratagem::planning {
+namespace {
+
+using test::PlanningData;
+
+/// Per configuration index, the largest |velocity| / limit over the path's segments.
+double worstVelocityRatio(const TimedPath& path, const Eigen::VectorXd& limits) {
+  double worst = 0;
+  for (std::size_t k = 0; k + 1 < path.times.size(); ++k) {
+    const Eigen::VectorXd v =
+        (path.configurations[k + 1] - path.configurations[k]) / (path.times[k + 1] - path.times[k]);
+    worst = std::max(worst, (v.array().abs() / limits.array()).maxCoeff());
+  }
+  return worst;
+}
+
+/// The largest |acceleration| / limit by finite differences at the path's points (at rest
+/// before the first and after the last): the change of velocity between the segments around a
+/// point over half their summed duration.
+double worstAccelerationRatio(const TimedPath& path, const Eigen::VectorXd& limits) {
+  const std::size_t n = path.times.size();
+  auto velocity = [&](std::size_t k) -> Eigen::VectorXd {  // of segment k - 1 -> k, 0 outside
+    if (k == 0 || k == n) return Eigen::VectorXd::Zero(limits.size());
+    return (path.configurations[k] - path.configurations[k - 1]) /
+           (path.times[k] - path.times[k - 1]);
+  };
+  auto duration = [&](std::size_t k) {
+    return k == 0 || k == n ? 0.0 : path.times[k] - path.times[k - 1];
+  };
+  double worst = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double span = 0.5 * (duration(k) + duration(k + 1));
+    if (span == 0) continue;
+    const Eigen::VectorXd a = (velocity(k + 1) - velocity(k)) / span;
+    worst = std::max(worst, (a.array().abs() / limits.array()).maxCoeff());
+  }
+  return worst;
+}
+
+/// The staircase plan of shortcut_test.cpp on post_hold.yaml (400 ticks, `lifted` at tick 200),
+/// and its shortcut (about 230 ticks: straight out in the 200 ticks the first arc must last,
+/// straight back).
+class TimeParamTest : public ::testing::Test {
+ protected:
+  TimeParamTest()
+      : data_("tests/data/planning/post_hold.yaml"),
+        problem_(data_.robot, data_.scene, data_.expanded, data_.start, {}) {
+    const auto& h1 = *data_.robot.findGroup("H1");
+    staircase_ = test::provenPlan(problem_, test::zigZag(data_.start, h1[1], h1[5], 0.005, 20, 10));
+    Rng rng(1);
+    shortened_ = shortcut(problem_, staircase_, rng);
+  }
+
+  PlanningData data_;
+  PlanningProblem problem_;
+  Plan staircase_;
+  Plan shortened_;
+};
+
+TEST_F(TimeParamTest, KeepsVelocityAndAccelerationLimits) {
+  ASSERT_TRUE(staircase_.solved());
+  TimeOptions options;
+  options.velocity_scale = 0.5;
+  options.acceleration_limits.assign(static_cast<std::size_t>(data_.robot.dof()), 4.0);
+  options.acceleration_limits[static_cast<std::size_t>((*data_.robot.findGroup("H1"))[5])] = 1.0;
+  const Eigen::VectorXd accelerations =
+      Eigen::Map<const Eigen::VectorXd>(options.acceleration_limits.data(), data_.robot.dof());
+  for (const Plan* plan : {&staircase_, &shortened_}) {
+    const TimeParameterization timed = parameterizeTime(problem_, *plan, options);
+    ASSERT_TRUE(timed.within_acceleration_limits) << timed.message;
+    EXPECT_LE(worstVelocityRatio(timed.path, 0.5 * data_.robot.velocityLimits()), 1 + 1e-9);
+    EXPECT_LE(worstAccelerationRatio(timed.path, accelerations), 1 + 1e-9);
+    EXPECT_GT(worstAccelerationRatio(timed.path, accelerations), 0.5);  // not needlessly slow
+  }
+}
+
+TEST_F(TimeParamTest, PassesTheValidator) {
+  for (const Plan* plan : {&staircase_, &shortened_}) {
+    const TimeParameterization timed = parameterizeTime(problem_, *plan);
+    ASSERT_TRUE(timed.within_acceleration_limits) << timed.message;
+    EXPECT_EQ(timed.path.times.front(), 0.0);
+    EXPECT_EQ(timed.path.configurations.front(), plan->configurations.front());
+    EXPECT_EQ(timed.path.configurations.back(), plan->configurations.back());
+    EXPECT_EQ(timed.path.node_times.at("end"), timed.path.times.back());
+    EXPECT_TRUE(test::passesValidator(timed.path, data_));
+  }
+}
+
+TEST_F(TimeParamTest, WaitsWhereADurationLowerBoundDemands) {
+  // The motion to `lifted` takes about 0.7 s, well under the 2 s start -> lifted must last: the
+  // robot arrives early and holds still until 2 s.
+  const TimeParameterization timed = parameterizeTime(problem_, shortened_);
+  ASSERT_TRUE(timed.within_acceleration_limits) << timed.message;
+  const double lifted = timed.path.node_times.at("lifted");
+  EXPECT_NEAR(lifted, 2.0, 1e-9);
+  const auto& times = timed.path.times;
+  const auto hold_end = std::find_if(times.begin(), times.end(),
+                                     [&](double t) { return std::abs(t - lifted) < 1e-9; });
+  ASSERT_NE(hold_end, times.end());
+  const auto k = static_cast<std::size_t>(hold_end - times.begin());
+  ASSERT_GT(k, 0U);
+  EXPECT_EQ(timed.path.configurations[k - 1], timed.path.configurations[k]);
+  EXPECT_LT(times[k - 1], lifted - 0.5);
+  RecordProperty("tick_timing_s", std::to_string(toTimedPath(shortened_).times.back()));
+  RecordProperty("timed_s", std::to_string(times.back()));
+  RecordProperty("staircase_tick_timing_s", std::to_string(toTimedPath(staircase_).times.back()));
+  RecordProperty("staircase_timed_s",
+                 std::to_string(parameterizeTime(problem_, staircase_).path.times.back()));
+}
+
+TEST_F(TimeParamTest, KeepsTheTickTimingWhenAnUpperBoundIsTooTight) {
+  // At 0.004 rad/s^2 the way out takes over 10 s, the most start -> lifted may last.
+  TimeOptions options;
+  options.acceleration_limits = {0.004};
+  const TimeParameterization timed = parameterizeTime(problem_, shortened_, options);
+  EXPECT_FALSE(timed.within_acceleration_limits);
+  EXPECT_NE(timed.message.find("start -> lifted"), std::string::npos) << timed.message;
+  EXPECT_EQ(timed.path.times, toTimedPath(shortened_).times);
+  EXPECT_EQ(timed.path.node_times, toTimedPath(shortened_).node_times);
+  EXPECT_TRUE(test::passesValidator(timed.path, data_));
+}
+
+TEST(TimeParamVelocityTest, KeepsTheTickTimingUnderAVelocityConstraint) {
+  const PlanningData data("tests/data/planning/post_velocity.yaml");
+  const PlanningProblem problem(data.robot, data.scene, data.expanded, data.start, {});
+  const auto& h1 = *data.robot.findGroup("H1");
+  const Plan plan =
+      test::provenPlan(problem, test::zigZag(data.start, h1[1], h1[5], 0.005, 20, 10));
+  ASSERT_TRUE(plan.solved());
+  const TimeParameterization timed = parameterizeTime(problem, plan);
+  EXPECT_FALSE(timed.within_acceleration_limits);
+  EXPECT_NE(timed.message.find("velocity"), std::string::npos) << timed.message;
+  EXPECT_EQ(timed.path.times, toTimedPath(plan).times);
+}
+
+TEST_F(TimeParamTest, RefusesBadOptions) {
+  TimeOptions options;
+  options.acceleration_limits = {1.0, 2.0};
+  EXPECT_THROW(parameterizeTime(problem_, shortened_, options), UsageError);
+  options.acceleration_limits = {0.0};
+  EXPECT_THROW(parameterizeTime(problem_, shortened_, options), UsageError);
+  options.acceleration_limits = {4.0};
+  options.velocity_scale = 0;
+  EXPECT_THROW(parameterizeTime(problem_, shortened_, options), UsageError);
+  EXPECT_THROW(parameterizeTime(problem_, Plan{}), UsageError);
+}
+
+}  // namespace
+}  // namespace stratagem::planning
