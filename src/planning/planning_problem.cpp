@@ -174,10 +174,35 @@ void PlanningProblem::compileArcs() {
         throw InputError(source.where, e.what(), "moving");
       }
     }
-    for (std::size_t i = 0; i < dof; ++i) movable_[i] |= arc.movable[i];
-    if (arc.to == target_) {
-      for (const auto& c : arc.constraints) goal_set_.add(c);
+    // A [0, 0] arc (a split node) spans no step: it lets nothing move.
+    if (arc.max_duration > 0) {
+      for (std::size_t i = 0; i < dof; ++i) movable_[i] |= arc.movable[i];
     }
+  }
+  compileGoal();
+}
+
+void PlanningProblem::compileGoal() {
+  // The variables forced to the target's tick: the target and, transitively, the `from` of
+  // every [0, 0] arc into one of them (split node constraints).
+  std::vector<std::uint8_t> at_end(graph_.nodes.size(), 0);
+  at_end[target_] = 1;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t k = 0; k < arcs_.size(); ++k) {
+      const auto& allowed = mapping_.network.durations()[k].allowed;
+      const bool zero = allowed.intervals().size() == 1 && allowed.intervals().front().lo == 0 &&
+                        allowed.intervals().front().hi == 0;
+      if (zero && at_end[arcs_[k].to] && !at_end[arcs_[k].from]) {
+        at_end[arcs_[k].from] = 1;
+        changed = true;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < arcs_.size(); ++k) {
+    if (!at_end[arcs_[k].to]) continue;
+    goal_arcs_.push_back(k);
+    for (const auto& c : arcs_[k].constraints) goal_set_.add(c);
   }
 }
 

@@ -28,34 +28,43 @@ std::size_t normalise(Interval<Tick>* parts, std::size_t count) {
   return kept;
 }
 
-/// The ticks of the pruned side's interval [a, b] matched by the other side's [c, d] through
-/// a duration [lo, hi], minus, when the arc is violated, those whose arc would cover the
-/// violated span: the tick q, or the step [q - 1, q].
+/// The from-ticks of F that some to-tick of T matches through the duration [lo, hi].
+Interval<Tick> fromTicks(Interval<Tick> f, Interval<Tick> t, Interval<Tick> duration) {
+  return {std::max(f.lo, saturatingAdd(t.lo, -duration.hi)),
+          std::min(f.hi, saturatingAdd(t.hi, -duration.lo))};
+}
+
+/// The to-ticks of T that some from-tick of F matches through the duration [lo, hi].
+Interval<Tick> toTicks(Interval<Tick> f, Interval<Tick> t, Interval<Tick> duration) {
+  return {std::max(t.lo, saturatingAdd(f.lo, duration.lo)),
+          std::min(t.hi, saturatingAdd(f.hi, duration.hi))};
+}
+
+/// The ticks of the pruned side's interval matched by the other side's through a duration
+/// [lo, hi]; when the arc is violated, only by pairs whose arc [t_from, t_to] does not contain
+/// the violated span [v_lo, v_hi] (the tick q, or the step [q - 1, q]): it ends before v_hi
+/// (t_to <= v_hi - 1) or starts after v_lo (t_from >= v_lo + 1). Exact for the pair of
+/// intervals: both ends are restricted together.
 void reviseInterval(ArcSide side, Interval<Tick> pruned, Interval<Tick> other,
                     Interval<Tick> duration, Tick q, ArcViolation violation, Interval<Tick>* out,
                     std::size_t& count) {
   const bool from_side = side == ArcSide::kFrom;
-  // from = to - duration, to = from + duration.
-  const Tick r = std::max(pruned.lo, from_side ? saturatingAdd(other.lo, -duration.hi)
-                                               : saturatingAdd(other.lo, duration.lo));
-  const Tick s = std::min(pruned.hi, from_side ? saturatingAdd(other.hi, -duration.lo)
-                                               : saturatingAdd(other.hi, duration.hi));
-  if (r > s) return;
-  // The arc must not contain the violated span [v_lo, v_hi]; it can only for
-  // cover_lo <= v_lo and v_hi <= cover_hi.
-  const Tick v_lo = violation == ArcViolation::kOverStep ? q - 1 : q;
-  const Tick v_hi = q;
-  const Tick cover_lo = from_side ? r : saturatingAdd(r, -duration.hi);
-  const Tick cover_hi = from_side ? saturatingAdd(s, duration.hi) : s;
-  if (violation == ArcViolation::kNone || v_lo < cover_lo || v_hi > cover_hi) {
-    append(out, count, r, s);
+  const Interval<Tick> f = from_side ? pruned : other;
+  const Interval<Tick> t = from_side ? other : pruned;
+  auto keep = [&](Interval<Tick> from, Interval<Tick> to) {
+    if (from.lo > from.hi || to.lo > to.hi) return;
+    const Interval<Tick> kept =
+        from_side ? fromTicks(from, to, duration) : toTicks(from, to, duration);
+    append(out, count, kept.lo, kept.hi);
+  };
+  if (violation == ArcViolation::kNone) {
+    keep(f, t);
     return;
   }
-  // Ends before v_hi (t_to <= v_hi - 1), or starts after v_lo (t_from >= v_lo + 1).
-  const Tick ends_before = from_side ? saturatingAdd(v_hi - 1, -duration.lo) : v_hi - 1;
-  const Tick starts_after = from_side ? v_lo + 1 : saturatingAdd(v_lo + 1, duration.lo);
-  append(out, count, r, std::min(s, ends_before));
-  append(out, count, std::max(r, starts_after), s);
+  const Tick v_lo = violation == ArcViolation::kOverStep ? q - 1 : q;
+  const Tick v_hi = q;
+  keep(f, {t.lo, std::min(t.hi, v_hi - 1)});  // ends before the span
+  keep({std::max(f.lo, v_lo + 1), f.hi}, t);  // starts after it
 }
 
 constexpr std::uint32_t encode(std::size_t arc, ArcSide side) {

@@ -127,9 +127,13 @@ class PlanningProblem {
   const robot::CollisionModel& collision() const { return collision_; }
   /// Per configuration index, the most it may move in one tick.
   const Eigen::VectorXd& stepLimits() const { return step_limits_; }
-  /// The configuration indices some arc may move (all, unless every arc restricts motion).
+  /// The configuration indices some arc of positive duration may move (all, unless every such
+  /// arc restricts motion).
   const std::vector<std::uint8_t>& movable() const { return movable_; }
-  /// The constraints every goal configuration satisfies: those of the arcs into the target.
+  /// The arcs that cover the path's last tick whatever the assignment: those into the target
+  /// or into a node joined to it by [0, 0] arcs (a split target).
+  const std::vector<std::size_t>& goalArcs() const { return goal_arcs_; }
+  /// The constraints every goal configuration satisfies: those of goalArcs().
   const constraints::ConstraintSet& goalSet() const { return goal_set_; }
   /// The projector the parameters name.
   const constraints::Projector& projector() const { return *projector_; }
@@ -140,6 +144,7 @@ class PlanningProblem {
 
  private:
   void compileArcs();
+  void compileGoal();
   void compileOrdering();
   void compileStepLimits();
 
@@ -158,6 +163,7 @@ class PlanningProblem {
   robot::CollisionModel collision_;
   Eigen::VectorXd step_limits_;
   std::vector<std::uint8_t> movable_;
+  std::vector<std::size_t> goal_arcs_;
   constraints::ConstraintSet goal_set_;
   std::unique_ptr<constraints::Projector> projector_;
   std::vector<std::string> unchecked_;

@@ -1,0 +1,58 @@
+#pragma once
+/// @file Planning a whole strategy: split at its constrained cut nodes (section VIII: the
+/// experiments are planned "linearised"), each segment planned from where the previous one
+/// ended, an earlier segment re-planned (so its goal is re-sampled) when a later one fails;
+/// and the planners by name.
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stratagem/core/termination.h"
+#include "stratagem/planning/planner.h"
+#include "stratagem/planning/planning_problem.h"
+#include "stratagem/robot/robot_model.h"
+#include "stratagem/robot/scene.h"
+#include "stratagem/strategy/strategy_graph.h"
+
+namespace stratagem::planning {
+
+/// The planner names makePlanner knows, the default first.
+const std::vector<std::string>& plannerNames();
+
+/// The planner `name` for `problem` (which must outlive it). Throws UsageError for an unknown
+/// name, listing the known ones.
+std::unique_ptr<Planner> makePlanner(const std::string& name, const PlanningProblem& problem);
+
+/// Where planStrategy is, for a progress display.
+struct PlanProgress {
+  int segment = 0;       ///< 0-based segment being planned
+  int segments = 1;      ///< how many
+  int attempt = 0;       ///< 0-based attempt at this segment
+  double elapsed_s = 0;  ///< since planStrategy began
+};
+
+/// How planStrategy plans.
+struct StrategyPlanOptions {
+  std::string planner = "tdcsp-birrt";  ///< a name of plannerNames()
+  PlannerParameters parameters;         ///< for every segment (the seed varies per attempt)
+  /// Attempts at one segment before the one before it is re-planned.
+  int attempts_per_segment = 3;
+  /// Called before every segment attempt (may be empty).
+  std::function<void(const PlanProgress&)> progress;
+};
+
+/// Plans `expanded` (no sub-strategies) for the robot in the scene from `start`, segment by
+/// segment (decomposeAtCutNodes; each segment's windows shifted to its own start). The plan's
+/// node_ticks cover every node of `expanded`; its stats add up all attempts (segments = number
+/// of segments). Each attempt gets an equal share of the remaining time budget times two.
+/// Statuses as the planners'; a segment's kTemporallyInconsistent or kUnsupported ends the
+/// search at once, and the message names the segment. Throws InputError / UsageError as
+/// PlanningProblem does.
+Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
+                  const strategy::StrategyGraph& expanded, const Eigen::VectorXd& start,
+                  const StrategyPlanOptions& options, const Termination& termination);
+
+}  // namespace stratagem::planning

@@ -1,0 +1,55 @@
+#pragma once
+/// @file TDCSP-RRT (section VII, figs. 4–8): an RRT whose every node carries the restrictions of
+/// all time variables given the path so far (AC-3 with Remove-Inconsistent-Values), extended
+/// only along the constraints that may be active at the node's next tick (Constraints(q),
+/// fig. 6), sampling from the regions of the next time point (RandomConfiguration, fig. 5),
+/// with a full consistency check of every candidate path (GoalTest). Unidirectional, or
+/// bidirectional with the CONNECT heuristic and a backward tree on the inverted network (what
+/// the paper's experiments use). The same search without projection and pruning is the plain
+/// BiRRT baseline (the paper's "RRT" column).
+///
+/// Time: one extension step is one tick; a step moves joint i by at most stepLimits()[i]. A
+/// step whose joints all must hold still (the active arcs allow no motion) is a wait.
+
+#include <string_view>
+
+#include "stratagem/planning/planner.h"
+#include "stratagem/planning/planning_problem.h"
+
+namespace stratagem::planning {
+
+/// Which search a TdcspRrt runs.
+struct SearchVariant {
+  /// A backward tree from sampled goal configurations, joined by CONNECT; otherwise one
+  /// forward tree with the goal test on every new node.
+  bool bidirectional = true;
+  /// TDCSP-RRT. False: the plain baseline — no projection onto constraints, no temporal
+  /// pruning, every joint some arc may move moves; each path the trees join is given the
+  /// same full check, until one passes or the budget ends.
+  bool constraint_aware = true;
+};
+
+/// The planner names of the variants: "tdcsp-birrt", "tdcsp-rrt", "birrt" (and "rrt" for the
+/// unidirectional plain search).
+std::string_view plannerName(SearchVariant variant);
+
+/// TDCSP-RRT on one problem (which must outlive it). Deterministic: the parameters' seed fixes
+/// the plan.
+class TdcspRrt final : public Planner {
+ public:
+  /// A planner of `variant` for `problem`.
+  TdcspRrt(const PlanningProblem& problem, SearchVariant variant);
+  /// plannerName(variant).
+  std::string_view name() const override { return plannerName(variant_); }
+  /// Plans until solved or `termination` says stop. Statuses: kTemporallyInconsistent (the
+  /// network alone has no assignment; the conflict is named), kInvalidStart (collision, or a
+  /// constraint that must hold at t = 0 fails), kInvalidGoal (no goal configuration could be
+  /// sampled within the budget), kTimeout, kSolved.
+  Plan solve(const Termination& termination) override;
+
+ private:
+  const PlanningProblem& problem_;
+  SearchVariant variant_;
+};
+
+}  // namespace stratagem::planning
