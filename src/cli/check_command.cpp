@@ -21,17 +21,6 @@ using Json = nlohmann::ordered_json;
 using validation::ValidationReport;
 using validation::Violation;
 
-/// The option's path, else the strategy's default; InputError when neither is given.
-std::filesystem::path chosen(const std::optional<std::filesystem::path>& option,
-                             const std::filesystem::path& fallback, const std::string& what,
-                             const std::filesystem::path& strategy) {
-  if (option) return *option;
-  if (fallback.empty())
-    throw InputError({strategy.string()}, "the strategy names no " + what + ": give --" + what,
-                     what);
-  return fallback;
-}
-
 Json violationJson(const Violation& v) {
   return Json{{"kind", validation::toString(v.kind)},
               {"time", v.time},
@@ -65,9 +54,9 @@ int runCheck(const CheckOptions& options) {
   const strategy::StrategyGraph loaded = strategy::loadStrategy(options.strategy);
   const strategy::StrategyGraph expanded = strategy::expandHierarchy(loaded);
   const auto robot = robot::RobotModel::load(
-      chosen(options.robot, loaded.robot, "robot", options.strategy), {options.package_paths});
+      chosenFile(options.robot, loaded.robot, "robot", options.strategy), {options.package_paths});
   const robot::Scene scene =
-      robot::loadScene(chosen(options.scene, loaded.scene, "scene", options.strategy));
+      robot::loadScene(chosenFile(options.scene, loaded.scene, "scene", options.strategy));
   const validation::Trajectory trajectory = validation::loadTrajectory(options.trajectory, robot);
   const ValidationReport report = validation::validate(expanded, robot, scene, trajectory);
   if (options.json)

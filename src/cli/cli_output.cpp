@@ -26,6 +26,17 @@ int guarded(const std::function<int()>& command) {
   }
 }
 
+std::filesystem::path chosenFile(const std::optional<std::filesystem::path>& option,
+                                 const std::filesystem::path& fallback, const std::string& what,
+                                 const std::filesystem::path& strategy) {
+  if (option) return *option;
+  if (fallback.empty()) {
+    throw InputError({strategy.string()}, "the strategy names no " + what + ": give --" + what,
+                     what);
+  }
+  return fallback;
+}
+
 std::string formatSeconds(double seconds) {
   if (std::isinf(seconds)) return seconds > 0 ? "inf" : "-inf";
   return fmt::format("{}", seconds);

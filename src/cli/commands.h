@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "stratagem/planning/planning_problem.h"
+
 namespace stratagem::cli {
 
 /// Exit codes shared by every subcommand.
@@ -68,4 +70,20 @@ struct CheckOptions {
 /// `stratagem check`: validates a trajectory against a strategy (exit 1 at the first violation).
 int runCheck(const CheckOptions& options);
 
+/// Options of `stratagem plan`.
+struct PlanOptions {
+  std::filesystem::path strategy;                    ///< the strategy YAML
+  std::optional<std::filesystem::path> robot;        ///< robot setup; the strategy's when unset
+  std::optional<std::filesystem::path> scene;        ///< scene; the strategy's when unset
+  std::vector<std::filesystem::path> package_paths;  ///< where package:// URIs resolve
+  std::filesystem::path output;                      ///< the trajectory JSON to write
+  std::string planner = "tdcsp-birrt";               ///< a planner name
+  planning::PlannerParameters parameters;            ///< seed, tick, step, projector, ...
+  double budget_s = 20;                              ///< planning time budget, seconds
+  bool shortcut = true;                              ///< shorten the path (keeps validity)
+  bool retime = true;  ///< time it within velocity/acceleration limits (keeps node times valid)
+  double acceleration = 4.0;  ///< joint acceleration limit for the timing, rad/s^2
+};
+/// `stratagem plan`: plans a strategy and writes the trajectory (exit 1 when no plan).
+int runPlan(const PlanOptions& options);
 }  // namespace stratagem::cli

@@ -108,6 +108,58 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& options) {
   return cmd;
 }
 
+CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
+  auto* cmd = app.add_subcommand("plan", "Plan a strategy on a robot in a scene (TDCSP-RRT)");
+  cmd->footer(
+      "Splits the strategy at its constrained cut nodes and plans the parts in sequence with\n"
+      "the chosen planner: tdcsp-birrt (bidirectional TDCSP-RRT with CONNECT, the default),\n"
+      "tdcsp-rrt (unidirectional), birrt (plain BiRRT-Connect ignoring the constraints, each\n"
+      "path given the full check: the paper's baseline) or ompl-projected (OMPL's projected\n"
+      "RRTConnect; single-arc segments only). The path is then shortened (constraints\n"
+      "re-checked) and timed within the URDF velocity limits and --acceleration, keeping the\n"
+      "node times consistent. Writes FORMATS.md's trajectory JSON; check it with `stratagem\n"
+      "check`. Same seed, same plan. Exit 0 solved, 1 no plan (timeout, invalid start or goal,\n"
+      "temporally inconsistent), 2 bad input.\n\n"
+      "Example:\n  stratagem plan data/strategies/pour_in.yaml --seed 3 -o "
+      "pour_in.trajectory.json");
+  cmd->add_option("STRATEGY", options.strategy, "Strategy YAML file")->required();
+  cmd->add_option("-o,--output", options.output, "Trajectory JSON to write")->required();
+  cmd->add_option("--robot", options.robot, "Robot setup YAML (default: the strategy's)");
+  cmd->add_option("--scene", options.scene, "Scene YAML (default: the strategy's)");
+  cmd->add_option("--planner", options.planner, "tdcsp-birrt | tdcsp-rrt | birrt | ompl-projected")
+      ->capture_default_str();
+  auto& p = options.parameters;
+  cmd->add_option("--seed", p.seed, "Random seed (same seed, same plan)")->capture_default_str();
+  cmd->add_option("--budget", options.budget_s, "Planning time budget, seconds")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--tick", p.tick_seconds, "Planner time step, seconds")->capture_default_str();
+  cmd->add_option("--velocity-scale", p.velocity_scale,
+                  "Fraction of the URDF velocity limits one tick may use, (0, 1]")
+      ->capture_default_str();
+  cmd->add_option("--max-step", p.max_step,
+                  "Most a joint without velocity limit moves per tick, rad (m)")
+      ->capture_default_str();
+  cmd->add_option("--constrained-sample", p.constrained_sample_probability,
+                  "Probability of sampling from the next time point's regions (fig. 5)")
+      ->capture_default_str();
+  cmd->add_option("--goal-sample", p.goal_sample_probability,
+                  "Probability per iteration of a new goal root (bidirectional)")
+      ->capture_default_str();
+  cmd->add_option("--extend-steps", p.max_extend_steps, "Most steps of one extension")
+      ->capture_default_str();
+  cmd->add_option("--projector", p.projector, "newton (damped Gauss-Newton) | rgd (the paper's)")
+      ->capture_default_str();
+  cmd->add_option("--acceleration", options.acceleration,
+                  "Joint acceleration limit of the timing, rad/s^2")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("!--no-shortcut", options.shortcut, "Keep the path as planned");
+  cmd->add_flag("!--no-retime", options.retime, "Keep the planner's tick timing");
+  addPackagePaths(cmd, options.package_paths);
+  return cmd;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,6 +180,8 @@ int main(int argc, char** argv) {
   const RobotCommands robot_cmds = addRobot(app, robot_info, robot_check);
   CheckOptions check;
   const CLI::App* check_cmd = addCheck(app, check);
+  PlanOptions plan;
+  const CLI::App* plan_cmd = addPlan(app, plan);
 
   try {
     app.parse(argc, argv);
@@ -140,5 +194,6 @@ int main(int argc, char** argv) {
   if (robot_cmds.info->parsed()) return guarded([&] { return runRobotInfo(robot_info); });
   if (robot_cmds.check->parsed()) return guarded([&] { return runRobotCheck(robot_check); });
   if (check_cmd->parsed()) return guarded([&] { return runCheck(check); });
+  if (plan_cmd->parsed()) return guarded([&] { return runPlan(plan); });
   return kExitBadInput;
 }

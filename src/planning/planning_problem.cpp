@@ -253,7 +253,28 @@ FlagWorkspace::FlagWorkspace(const PlanningProblem& problem)
     : data(problem.robot()),
       constraint(problem.robot()),
       value(std::max<Eigen::Index>(16, problem.robot().dof())),
-      error(std::max<Eigen::Index>(16, problem.robot().dof())) {}
+      error(std::max<Eigen::Index>(16, problem.robot().dof())),
+      midpoint(problem.robot().dof()),
+      midpoint_data(problem.robot()) {}
+
+namespace {
+
+/// Whether every constraint of the arc holds at the configuration of `data`: exactly
+/// (tolerance < 0), or within an error norm of `tolerance`.
+bool arcHolds(const PlanningProblem& problem, const ArcModel& arc, const robot::RobotData& data,
+              const constraints::EvaluationContext& context, FlagWorkspace& workspace,
+              double tolerance) {
+  for (const auto& c : arc.constraints) {
+    auto value = workspace.value.head(c.dimension());
+    auto error = workspace.error.head(c.errorDimension());
+    const bool holds =
+        c.evaluate(problem.robot(), data, context, workspace.constraint, value, error);
+    if (tolerance < 0 ? !holds : error.norm() > tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
                       const Eigen::VectorXd* previous, std::span<std::uint8_t> flags,
@@ -264,16 +285,21 @@ void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
   if (previous != nullptr) {
     context.previous = previous;
     context.dt = problem.parameters().tick_seconds;
+    workspace.midpoint = 0.5 * (q + *previous);
   }
+  bool midpoint_ready = false;
   for (std::size_t k = 0; k < problem.arcCount(); ++k) {
     const ArcModel& arc = problem.arc(k);
-    std::uint8_t f = 0;
-    for (const auto& c : arc.constraints) {
-      auto value = workspace.value.head(c.dimension());
-      auto error = workspace.error.head(c.errorDimension());
-      if (!c.evaluate(robot, workspace.data, context, workspace.constraint, value, error)) {
-        f |= kArcStateViolated;
-        break;
+    std::uint8_t f =
+        arcHolds(problem, arc, workspace.data, context, workspace, -1) ? 0 : kArcStateViolated;
+    if (f == 0 && previous != nullptr && !arc.constraints.empty()) {
+      if (!midpoint_ready) {
+        robot::forwardKinematics(robot, workspace.midpoint_data, workspace.midpoint);
+        midpoint_ready = true;
+      }
+      if (!arcHolds(problem, arc, workspace.midpoint_data, context, workspace,
+                    kMidpointTolerance)) {
+        f = kArcStateViolated;
       }
     }
     if (arc.restricts_motion && previous != nullptr) {

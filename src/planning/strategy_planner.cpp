@@ -43,7 +43,8 @@ bool retryable(PlanStatus status) {
 }  // namespace
 
 const std::vector<std::string>& plannerNames() {
-  static const std::vector<std::string> names{"tdcsp-birrt", "tdcsp-rrt", "birrt", "ompl-projected"};
+  static const std::vector<std::string> names{"tdcsp-birrt", "tdcsp-rrt", "birrt",
+                                              "ompl-projected"};
   return names;
 }
 

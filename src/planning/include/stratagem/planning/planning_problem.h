@@ -178,11 +178,21 @@ struct FlagWorkspace {
   constraints::ConstraintWorkspace constraint;  ///< constraint evaluation scratch
   Eigen::VectorXd value;                        ///< one constraint's value
   Eigen::VectorXd error;                        ///< one constraint's error
+  Eigen::VectorXd midpoint;                     ///< the middle of the step into q
+  robot::RobotData midpoint_data;               ///< kinematics there
 };
 
+/// Most the middle of a step may miss an arc's constraints (error norm, metres and radians):
+/// projected configurations sit on region boundaries and the straight joint-space step
+/// between two of them can bulge out by O(step^2); an independent check sampling between
+/// path points (tolerance 1e-4) must not see it.
+inline constexpr double kMidpointTolerance = 5e-5;
+
 /// Writes into flags[k] (size arcCount()) the ArcFlag bits of every arc at configuration q,
-/// reached from `previous` in one tick (nullptr at a root: no step, velocity zero). Runs
-/// forward kinematics at q into workspace.data. Allocation-free.
+/// reached from `previous` in one tick (nullptr at a root: no step, velocity zero). A state
+/// counts as violated also when the middle of the step misses the arc's constraints by more
+/// than kMidpointTolerance. Runs forward kinematics at q into workspace.data.
+/// Allocation-free.
 void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
                       const Eigen::VectorXd* previous, std::span<std::uint8_t> flags,
                       FlagWorkspace& workspace);

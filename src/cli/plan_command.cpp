@@ -1,0 +1,110 @@
+// `stratagem plan`: plans a strategy on a robot in a scene and writes the trajectory.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <iostream>
+
+#include "cli_output.h"
+#include "commands.h"
+#include "stratagem/core/error.h"
+#include "stratagem/planning/shortcut.h"
+#include "stratagem/planning/strategy_planner.h"
+#include "stratagem/planning/time_parameterization.h"
+#include "stratagem/planning/trajectory_writer.h"
+#include "stratagem/robot/robot_model.h"
+#include "stratagem/robot/scene.h"
+#include "stratagem/strategy/hierarchy.h"
+#include "stratagem/strategy/strategy_io.h"
+
+namespace stratagem::cli {
+namespace {
+
+/// The one-line progress display on a terminal (stderr), nothing otherwise.
+class ProgressLine {
+ public:
+  ProgressLine() : shown_(isatty(STDERR_FILENO) != 0) {}
+  void show(const planning::PlanProgress& p) {
+    if (!shown_) return;
+    std::cerr << fmt::format("\rplanning segment {}/{} (attempt {}) {:.1f} s   ", p.segment + 1,
+                             p.segments, p.attempt + 1, p.elapsed_s)
+              << std::flush;
+  }
+  void clear() {
+    if (shown_) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  }
+
+ private:
+  bool shown_;
+};
+
+std::string summary(const planning::PlanStats& s) {
+  return fmt::format(
+      "{:.3f} s, {} iterations, {} tree nodes, {} segment(s), {} projections, {} "
+      "collision checks",
+      s.time_s, s.iterations, s.tree_nodes, s.segments, s.projections, s.collision_checks);
+}
+
+/// Bad option values are bad input (exit 2), not misuse.
+void checkOptions(const PlanOptions& options) {
+  const auto& names = planning::plannerNames();
+  if (std::find(names.begin(), names.end(), options.planner) == names.end()) {
+    throw InputError({}, "unknown planner (known: tdcsp-birrt, tdcsp-rrt, birrt, ompl-projected)",
+                     "--planner", options.planner);
+  }
+  try {
+    planning::checkParameters(options.parameters);
+  } catch (const UsageError& e) {
+    throw InputError({}, e.what(), "planner parameters");
+  }
+}
+
+}  // namespace
+
+int runPlan(const PlanOptions& options) {
+  checkOptions(options);
+  const strategy::StrategyGraph loaded = strategy::loadStrategy(options.strategy);
+  const strategy::StrategyGraph expanded = strategy::expandHierarchy(loaded);
+  const auto robot = robot::RobotModel::load(
+      chosenFile(options.robot, loaded.robot, "robot", options.strategy), {options.package_paths});
+  const robot::Scene scene =
+      robot::loadScene(chosenFile(options.scene, loaded.scene, "scene", options.strategy));
+  const Eigen::VectorXd start = robot::startConfiguration(robot, scene);
+
+  planning::StrategyPlanOptions plan_options;
+  plan_options.planner = options.planner;
+  plan_options.parameters = options.parameters;
+  ProgressLine progress;
+  plan_options.progress = [&progress](const planning::PlanProgress& p) { progress.show(p); };
+  const planning::Plan plan = planning::planStrategy(robot, scene, expanded, start, plan_options,
+                                                     Termination::timeBudget(options.budget_s));
+  progress.clear();
+  if (!plan.solved()) {
+    std::cout << fmt::format("no plan: {}: {}\n", planning::toString(plan.status), plan.message);
+    std::cout << "(" << summary(plan.stats) << ")\n";
+    return kExitNegative;
+  }
+  const planning::PlanningProblem whole(robot, scene, expanded, start, options.parameters);
+  planning::Plan final_plan = plan;
+  if (options.shortcut) {
+    Rng rng(options.parameters.seed);
+    final_plan =
+        planning::shortcut(whole, plan, rng, {}, Termination::timeBudget(options.budget_s));
+  }
+  planning::TimeOptions time_options;
+  time_options.acceleration_limits = {options.acceleration};
+  const auto timed = options.retime ? planning::parameterizeTime(whole, final_plan, time_options)
+                                    : planning::TimeParameterization{
+                                          planning::toTimedPath(final_plan), false, "--no-retime"};
+  planning::writeTrajectory(options.output, timed.path, loaded.name, robot,
+                            {options.planner, options.parameters.seed, plan.stats});
+  std::cout << fmt::format("solved by {} ({})\n", options.planner, summary(plan.stats));
+  std::cout << fmt::format(
+      "trajectory: {} points, {} s{} -> {}\n", timed.path.times.size(),
+      formatSeconds(timed.path.times.back()),
+      timed.within_acceleration_limits ? "" : fmt::format(" (tick timing kept: {})", timed.message),
+      options.output.string());
+  return kExitOk;
+}
+
+}  // namespace stratagem::cli
