@@ -148,6 +148,9 @@ CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
       ->capture_default_str();
   cmd->add_option("--extend-steps", p.max_extend_steps, "Most steps of one extension")
       ->capture_default_str();
+  cmd->add_option("--collision-substeps", p.collision_substeps,
+                  "Collision checks inside each step, besides its end")
+      ->capture_default_str();
   cmd->add_option("--projector", p.projector, "newton (damped Gauss-Newton) | rgd (the paper's)")
       ->capture_default_str();
   cmd->add_option("--acceleration", options.acceleration,

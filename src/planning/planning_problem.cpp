@@ -96,6 +96,7 @@ void checkParameters(const PlannerParameters& p) {
   requireIn(p.constrained_sample_probability, 0.0, 1.0, "constrained_sample_probability");
   requireIn(p.goal_sample_probability, 0.0, 1.0, "goal_sample_probability");
   requireIn(p.max_extend_steps, 1, 1e7, "max_extend_steps");
+  requireIn(p.collision_substeps, 0, 100, "collision_substeps");
   if (p.goal_test_node_cap == 0)
     throw UsageError("planner parameter goal_test_node_cap must be > 0");
   makeProjector(p.projector);

@@ -217,10 +217,15 @@ bool Shortcutter::withinStepLimits(const Eigen::VectorXd& from, const Eigen::Vec
 }
 
 bool Shortcutter::collisionFree(const Path& points) {
-  for (const Eigen::VectorXd& q : points) {
-    ++plan_.stats.collision_checks;
-    robot::forwardKinematics(problem_.robot(), flag_workspace_.data, q);
-    if (robot::inCollision(problem_.collision(), collision_, flag_workspace_.data)) return false;
+  // Every point and the middle of every step between two of them.
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    for (int half = k == 0 ? 1 : 0; half < 2; ++half) {
+      ++plan_.stats.collision_checks;
+      const Eigen::VectorXd q =
+          half == 0 ? Eigen::VectorXd(0.5 * (points[k - 1] + points[k])) : points[k];
+      robot::forwardKinematics(problem_.robot(), flag_workspace_.data, q);
+      if (robot::inCollision(problem_.collision(), collision_, flag_workspace_.data)) return false;
+    }
   }
   return true;
 }

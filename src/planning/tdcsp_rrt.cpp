@@ -20,6 +20,8 @@ using temporal::VarId;
 
 /// Most wait ticks appended to reach a goal whose time has not yet come.
 constexpr Tick kMaxGoalWait = 100000;
+/// Draws of Constraints(q) per step before a step that can move nothing becomes a wait.
+constexpr int kArcDraws = 4;
 /// Attempts at a first goal configuration before each check of the termination condition.
 constexpr int kGoalAttemptsPerIteration = 4;
 
@@ -378,6 +380,17 @@ bool Search::addChild(Side& side, std::size_t parent, Tick tick, std::size_t& ad
   evaluateArcFlags(problem_, q_new_, &q_from_, flags_, flag_workspace_);
   ++stats_.collision_checks;
   if (robot::inCollision(problem_.collision(), collision_data_, flag_workspace_.data)) return false;
+  // Inside the step too: one step moves the geometry by up to a few centimetres.
+  const int substeps = problem_.parameters().collision_substeps;
+  for (int k = 1; k <= substeps; ++k) {
+    ++stats_.collision_checks;
+    const double s = static_cast<double>(k) / (substeps + 1);
+    flag_workspace_.midpoint = q_from_ + s * (q_new_ - q_from_);
+    robot::forwardKinematics(robot_, flag_workspace_.midpoint_data, flag_workspace_.midpoint);
+    if (robot::inCollision(problem_.collision(), collision_data_, flag_workspace_.midpoint_data)) {
+      return false;
+    }
+  }
   side.scratch = side.tree.restrictions(parent);
   if (variant_.constraint_aware) {
     for (std::size_t k = 0; k < flags_.size(); ++k) {
@@ -411,7 +424,12 @@ bool Search::pathReaches(Side& side, Tick tick) {
 Step Search::step(Side& side, std::size_t from, const Eigen::VectorXd& target, std::size_t& added) {
   const Tick tick = side.tree.tick(from) + 1;
   if (variant_.constraint_aware) {
-    selectArcs(side, side.tree.restrictions(from), tick);
+    // Fig. 6 draws one random maximal set of arcs; prefer one that lets something move (held
+    // still groups of parallel arcs can leave nothing), waiting only when a few draws fail.
+    for (int draw = 0; draw < kArcDraws; ++draw) {
+      selectArcs(side, side.tree.restrictions(from), tick);
+      if (!active_mask_->indices().empty()) break;
+    }
   } else {
     active_.clear();
     useArcs();

@@ -45,6 +45,8 @@ struct PlannerParameters {
   /// The projector onto constraint sets: "newton" (damped Gauss–Newton, the default) or
   /// "rgd" (Randomized Gradient Descent, as in the paper).
   std::string projector = "newton";
+  /// Collision checks inside every step, evenly spaced (the end of the step is always checked).
+  int collision_substeps = 3;
   /// Most DTP search nodes of one full consistency check of a candidate path.
   std::uint64_t goal_test_node_cap = 20000;
   std::uint64_t seed = 1;  ///< all randomness flows from it: same seed, same plan
