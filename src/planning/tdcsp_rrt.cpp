@@ -84,6 +84,10 @@ class Search {
   bool addRoot(Side& side, const Eigen::VectorXd& q);
   // Constraints(q) and the joint masks.
   void selectArcs(const Side& side, const Restrictions& r, Tick t);
+  /// selectArcs, drawn again (a few times) while the set lets nothing move.
+  void drawArcs(const Side& side, const Restrictions& r, Tick t);
+  /// Whether every active arc can still cover tick t under r.
+  bool activeArcsCover(const Side& side, const Restrictions& r, Tick t) const;
   void useArcs();
   const constraints::JointMask& maskOf(const std::vector<std::uint8_t>& pattern);
   // Sampling.
@@ -105,6 +109,8 @@ class Search {
   // Goal tests.
   bool satisfiesGoal(const Side& side, std::size_t node) const;
   std::optional<Plan> forwardGoalTest(std::size_t node);
+  /// forwardGoalTest on every forward node from `first` on (those an extension added).
+  std::optional<Plan> forwardGoalTests(std::size_t first);
   std::optional<Plan> joinedGoalTest(std::size_t forward_node, std::size_t backward_node);
   std::optional<Plan> provePath(std::vector<Eigen::VectorXd> configurations,
                                 const std::vector<std::uint8_t>& flags);
@@ -136,6 +142,7 @@ class Search {
   std::deque<std::pair<std::vector<std::uint8_t>, constraints::JointMask>> masks_;
   const constraints::JointMask* active_mask_ = nullptr;
   bool active_projectable_ = false;
+  bool arcs_drawn_ = false;  ///< whether the current extension has drawn its arcs
   Eigen::VectorXd q_from_;
   Eigen::VectorXd q_new_;
   Eigen::VectorXd target_;
@@ -421,14 +428,32 @@ bool Search::pathReaches(Side& side, Tick tick) {
   return temporal::propagate(side.network, side.scratch, side.ac3);
 }
 
+void Search::drawArcs(const Side& side, const Restrictions& r, Tick t) {
+  // Fig. 6 draws one random maximal set of arcs; prefer one that lets something move (held
+  // still groups of parallel arcs can leave nothing), waiting only when a few draws fail.
+  for (int draw = 0; draw < kArcDraws; ++draw) {
+    selectArcs(side, r, t);
+    if (!active_mask_->indices().empty()) break;
+  }
+  arcs_drawn_ = true;
+}
+
+bool Search::activeArcsCover(const Side& side, const Restrictions& r, Tick t) const {
+  return std::all_of(active_.begin(), active_.end(), [&](std::size_t m) {
+    const ArcModel& arc = problem_.arc(m);
+    const VarId from = side.backward ? problem_.backwardVariable(arc.to) : arc.from;
+    const VarId to = side.backward ? problem_.backwardVariable(arc.from) : arc.to;
+    return canCover(r, from, to, arc.max_duration, t);
+  });
+}
+
 Step Search::step(Side& side, std::size_t from, const Eigen::VectorXd& target, std::size_t& added) {
   const Tick tick = side.tree.tick(from) + 1;
   if (variant_.constraint_aware) {
-    // Fig. 6 draws one random maximal set of arcs; prefer one that lets something move (held
-    // still groups of parallel arcs can leave nothing), waiting only when a few draws fail.
-    for (int draw = 0; draw < kArcDraws; ++draw) {
-      selectArcs(side, side.tree.restrictions(from), tick);
-      if (!active_mask_->indices().empty()) break;
+    // Fig. 4 keeps one set of constraints for a whole extension: drawn at its first step, and
+    // again only when one of its arcs can no longer cover the tick.
+    if (!arcs_drawn_ || !activeArcsCover(side, side.tree.restrictions(from), tick)) {
+      drawArcs(side, side.tree.restrictions(from), tick);
     }
   } else {
     active_.clear();
@@ -468,6 +493,7 @@ Step Search::extend(Side& side, std::size_t from, const Eigen::VectorXd& target,
                     std::size_t& last) {
   last = from;
   target_ = target;
+  arcs_drawn_ = false;
   for (int i = 0; i < problem_.parameters().max_extend_steps; ++i) {
     std::size_t added = 0;
     const Step s = step(side, last, target_, added);
@@ -560,6 +586,14 @@ std::optional<Plan> Search::joinedGoalTest(std::size_t forward_node, std::size_t
   return provePath(std::move(configurations), flags);
 }
 
+std::optional<Plan> Search::forwardGoalTests(std::size_t first) {
+  const std::size_t end = forward_.tree.size();
+  for (std::size_t n = first; n < end; ++n) {
+    if (auto plan = forwardGoalTest(n)) return plan;
+  }
+  return std::nullopt;
+}
+
 Plan Search::runBidirectional() {
   Side* a = &forward_;
   Side* b = &backward_;
@@ -575,6 +609,7 @@ Plan Search::runBidirectional() {
     }
     if (backward_.tree.size() == 0) continue;
     randomConfiguration(*a, sample);
+    const std::size_t forward_before = forward_.tree.size();
     std::size_t a_last = 0;
     if (extend(*a, a->tree.nearest(sample), sample, a_last) != Step::kBlocked) {
       const Eigen::VectorXd junction = a->tree.q(a_last);
@@ -585,6 +620,9 @@ Plan Search::runBidirectional() {
         if (plan) return std::move(*plan);
       }
     }
+    // The forward tree may also reach the goal on its own (a backward tree from goal samples
+    // cannot know what groups held still before the end keep).
+    if (auto plan = forwardGoalTests(forward_before)) return std::move(*plan);
     std::swap(a, b);
   }
   if (backward_.tree.size() == 0) {
@@ -605,10 +643,7 @@ Plan Search::runUnidirectional() {
     const std::size_t first_new = forward_.tree.size();
     std::size_t last = 0;
     extend(forward_, forward_.tree.nearest(sample), sample, last);
-    const std::size_t end = forward_.tree.size();
-    for (std::size_t n = first_new; n < end; ++n) {
-      if (auto plan = forwardGoalTest(n)) return std::move(*plan);
-    }
+    if (auto plan = forwardGoalTests(first_new)) return std::move(*plan);
   }
   return failure(PlanStatus::kTimeout, "no plan within the termination condition");
 }
