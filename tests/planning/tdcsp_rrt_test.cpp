@@ -47,6 +47,18 @@ TEST(TdcspRrtTest, PlansSequentialArcsUnidirectionally) {
   expectValidPlan("tests/data/planning/sequential.yaml", "tdcsp-rrt", 2);
 }
 
+TEST(TdcspRrtTest, PlansParallelArcsWithAnUnknownSwitchTime) {
+  // Two arms, each moving its object while the other holds still, in either order: the planner
+  // finds when one stops and the other starts.
+  const PlanningData data("tests/data/planning/parallel.yaml");
+  const Plan plan = planWith(data, "tdcsp-rrt", 1, 30);
+  ASSERT_TRUE(plan.solved()) << plan.message;
+  EXPECT_TRUE(passesValidator(toTimedPath(plan), data));
+  const Tick b1 = plan.node_ticks.at("b1");
+  const Tick c1 = plan.node_ticks.at("c1");
+  EXPECT_NE(b1, c1);  // one arm finishes before the other
+}
+
 TEST(TdcspRrtTest, PlansADisjunctiveDuration) {
   const PlanningData data("tests/data/planning/disjunctive.yaml");
   const Plan plan = planWith(data, "tdcsp-birrt", 1);
