@@ -51,14 +51,12 @@ void printText(const ValidationReport& report) {
 }  // namespace
 
 int runCheck(const CheckOptions& options) {
-  const strategy::StrategyGraph loaded = strategy::loadStrategy(options.strategy);
-  const strategy::StrategyGraph expanded = strategy::expandHierarchy(loaded);
-  const auto robot = robot::RobotModel::load(
-      chosenFile(options.robot, loaded.robot, "robot", options.strategy), {options.package_paths});
-  const robot::Scene scene =
-      robot::loadScene(chosenFile(options.scene, loaded.scene, "scene", options.strategy));
-  const validation::Trajectory trajectory = validation::loadTrajectory(options.trajectory, robot);
-  const ValidationReport report = validation::validate(expanded, robot, scene, trajectory);
+  const StrategyFiles files =
+      loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
+  const validation::Trajectory trajectory =
+      validation::loadTrajectory(options.trajectory, files.robot);
+  const ValidationReport report =
+      validation::validate(files.expanded, files.robot, files.scene, trajectory);
   if (options.json)
     std::cout << reportJson(report).dump() << "\n";
   else

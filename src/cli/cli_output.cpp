@@ -8,6 +8,8 @@
 
 #include "commands.h"
 #include "stratagem/core/error.h"
+#include "stratagem/strategy/hierarchy.h"
+#include "stratagem/strategy/strategy_io.h"
 
 namespace stratagem::cli {
 
@@ -26,6 +28,9 @@ int guarded(const std::function<int()>& command) {
   }
 }
 
+namespace {
+
+/// The option's path, else the strategy's default; InputError when neither is given.
 std::filesystem::path chosenFile(const std::optional<std::filesystem::path>& option,
                                  const std::filesystem::path& fallback, const std::string& what,
                                  const std::filesystem::path& strategy) {
@@ -35,6 +40,20 @@ std::filesystem::path chosenFile(const std::optional<std::filesystem::path>& opt
                      what);
   }
   return fallback;
+}
+
+}  // namespace
+
+StrategyFiles loadStrategyFiles(const std::filesystem::path& strategy,
+                                const std::optional<std::filesystem::path>& robot,
+                                const std::optional<std::filesystem::path>& scene,
+                                const std::vector<std::filesystem::path>& package_paths) {
+  strategy::StrategyGraph loaded = strategy::loadStrategy(strategy);
+  strategy::StrategyGraph expanded = strategy::expandHierarchy(loaded);
+  auto model =
+      robot::RobotModel::load(chosenFile(robot, loaded.robot, "robot", strategy), {package_paths});
+  auto world = robot::loadScene(chosenFile(scene, loaded.scene, "scene", strategy));
+  return {std::move(loaded), std::move(expanded), std::move(model), std::move(world)};
 }
 
 std::string formatSeconds(double seconds) {

@@ -5,8 +5,12 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "stratagem/core/interval_union.h"
+#include "stratagem/robot/robot_model.h"
+#include "stratagem/robot/scene.h"
+#include "stratagem/strategy/strategy_graph.h"
 
 namespace stratagem::cli {
 
@@ -14,11 +18,20 @@ namespace stratagem::cli {
 /// message on stderr and exit code 2, and anything unexpected into exit code 3.
 int guarded(const std::function<int()>& command);
 
-/// The option's path, else the strategy's default; InputError at the strategy file when
-/// neither is given (`what` is "robot" or "scene", the option's name).
-std::filesystem::path chosenFile(const std::optional<std::filesystem::path>& option,
-                                 const std::filesystem::path& fallback, const std::string& what,
-                                 const std::filesystem::path& strategy);
+/// A strategy with the robot and scene it is planned or checked for.
+struct StrategyFiles {
+  strategy::StrategyGraph loaded;    ///< as written
+  strategy::StrategyGraph expanded;  ///< sub-strategies inlined
+  robot::RobotModel robot;           ///< --robot, else the strategy's
+  robot::Scene scene;                ///< --scene, else the strategy's
+};
+
+/// Loads a strategy, expands it, and loads the robot and scene given (or the strategy's
+/// defaults; InputError at the strategy file when it names none).
+StrategyFiles loadStrategyFiles(const std::filesystem::path& strategy,
+                                const std::optional<std::filesystem::path>& robot,
+                                const std::optional<std::filesystem::path>& scene,
+                                const std::vector<std::filesystem::path>& package_paths);
 
 /// Seconds as the shortest text that reads back to the same double ("0.5", "12", "inf").
 std::string formatSeconds(double seconds);

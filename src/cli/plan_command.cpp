@@ -63,12 +63,9 @@ void checkOptions(const PlanOptions& options) {
 
 int runPlan(const PlanOptions& options) {
   checkOptions(options);
-  const strategy::StrategyGraph loaded = strategy::loadStrategy(options.strategy);
-  const strategy::StrategyGraph expanded = strategy::expandHierarchy(loaded);
-  const auto robot = robot::RobotModel::load(
-      chosenFile(options.robot, loaded.robot, "robot", options.strategy), {options.package_paths});
-  const robot::Scene scene =
-      robot::loadScene(chosenFile(options.scene, loaded.scene, "scene", options.strategy));
+  const StrategyFiles files =
+      loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
+  const auto& [loaded, expanded, robot, scene] = files;
   const Eigen::VectorXd start = robot::startConfiguration(robot, scene);
 
   planning::StrategyPlanOptions plan_options;
