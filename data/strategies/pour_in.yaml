@@ -7,7 +7,9 @@
 #   4. erect the bottle, its opening still above the cup opening;
 #   5. bring the bottle back, upright.
 # The cylinder is the predefined region for all cups (inner radius 0, centred at the cup
-# opening); the bottle's cones are in the world frame. Units: metres, seconds, degrees.
+# opening); the bottle's cones are in the world frame. It reaches 30 cm above the cup opening:
+# a 25 cm bottle held upright must have its opening that high to clear the cup (a lower top,
+# such as 12 cm, leaves no collision-free upright pose above the cup). Units: metres, seconds, degrees.
 strategy: pour_in
 robot: ../robots/bimanual_lwr.yaml
 scene: ../scenes/kitchen.yaml
@@ -22,7 +24,7 @@ nodes:
     time: [0, 20]
     constraints:
       - {object: Bottle.opening, quantity: position,
-         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.12]}}
+         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.30]}}
       - {object: Bottle, quantity: axis_z, region: {type: cone, frame: world, half_angle_deg: [0, 30]}}
   - id: tilted
     constraints:
@@ -51,7 +53,7 @@ arcs:
     moving: [H1]
     constraints:
       - {object: Bottle.opening, quantity: position,
-         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.12]}}
+         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.30]}}
       - {object: Bottle, quantity: axis_z, region: {type: cone, frame: world, half_angle_deg: [0, 135]}}
   - from: tilted                    # 4. erect, the opening above the cup opening
     to: erected
@@ -59,7 +61,7 @@ arcs:
     moving: [H1]
     constraints:
       - {object: Bottle.opening, quantity: position,
-         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.12]}}
+         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.30]}}
       - {object: Bottle, quantity: axis_z, region: {type: cone, frame: world, half_angle_deg: [0, 135]}}
   - from: erected                   # 5. back to the start pose, upright
     to: end

@@ -20,7 +20,7 @@ nodes:
   - id: at_cup
     constraints:
       - {object: Bottle.opening, quantity: position,
-         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.12]}}
+         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.30]}}
   - id: end
 arcs:
   - from: start                     # place the bottle farther away, upright
@@ -53,4 +53,4 @@ arcs:
     constraints:
       - {object: Bottle, quantity: axis_z, region: {type: cone, frame: world, half_angle_deg: [60, 110]}}
       - {object: Bottle.opening, quantity: position,
-         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.12]}}
+         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.30]}}

@@ -15,7 +15,7 @@ nodes:
     time: [0, 20]
     constraints:
       - {object: Bottle.opening, quantity: position,
-         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.12]}}
+         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.30]}}
       - {object: Bottle, quantity: axis_z, region: {type: cone, frame: world, half_angle_deg: [0, 30]}}
   - id: tilted
     constraints:
@@ -48,7 +48,7 @@ arcs:
     moving: [H1]
     constraints:
       - {object: Bottle.opening, quantity: position,
-         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.12]}}
+         region: {type: cylinder, frame: Cup.opening, radius: [0, 0.03], z: [0.02, 0.30]}}
       - {object: Bottle, quantity: axis_z, region: {type: cone, frame: world, half_angle_deg: [0, 135]}}
   - from: erected                   # 5. back to the start pose, upright
     to: end
