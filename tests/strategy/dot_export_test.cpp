@@ -38,7 +38,7 @@ TEST(DotExportTest, DrawsPourInInThePapersLook) {
   const std::string above = lineStarting(dot, "\"above_cup\" [");
   EXPECT_THAT(above, Not(HasSubstr("doublecircle")));
   EXPECT_THAT(above, HasSubstr("[label=\"above_cup\\nt ∈ [0, 20] s\", xlabel=\"Bottle.opening "
-                               "position ∈ cyl@Cup.opening r[0,0.03] z[0.02,0.12]\\nBottle axis_z "
+                               "position ∈ cyl@Cup.opening r[0,0.03] z[0.02,0.3]\\nBottle axis_z "
                                "∈ cone@world [0°,30°]\""));
   EXPECT_THAT(
       lineStarting(dot, "\"cup_placed\" -> \"above_cup\""),

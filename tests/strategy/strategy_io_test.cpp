@@ -33,7 +33,7 @@ TEST(StrategyIoTest, LoadsPourIn) {
   EXPECT_EQ(in_cylinder.region.type, RegionType::kCylinder);
   EXPECT_EQ(in_cylinder.region.frame, "Cup.opening");
   EXPECT_EQ(in_cylinder.region.radius, (Interval<double>{0, 0.03}));
-  EXPECT_EQ(in_cylinder.region.z, (Interval<double>{0.02, 0.12}));
+  EXPECT_EQ(in_cylinder.region.z, (Interval<double>{0.02, 0.30}));
   EXPECT_GT(in_cylinder.where.line, 0);
   const Arc& tilt = g.arcs[2];
   EXPECT_EQ(tilt.from, "above_cup");
