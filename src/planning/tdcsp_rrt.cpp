@@ -587,9 +587,16 @@ std::optional<Plan> Search::joinedGoalTest(std::size_t forward_node, std::size_t
 }
 
 std::optional<Plan> Search::forwardGoalTests(std::size_t first) {
+  // The nodes where the goal's constraints begin to hold, and the extension's last node:
+  // waiting for the goal's time from every node of a run inside the goal would only repeat.
   const std::size_t end = forward_.tree.size();
   for (std::size_t n = first; n < end; ++n) {
-    if (auto plan = forwardGoalTest(n)) return plan;
+    const auto parent = forward_.tree.parent(n);
+    const bool entered = parent == SearchTree::kNoParent ||
+                         !satisfiesGoal(forward_, static_cast<std::size_t>(parent));
+    if ((entered || n + 1 == end) && satisfiesGoal(forward_, n)) {
+      if (auto plan = forwardGoalTest(n)) return plan;
+    }
   }
   return std::nullopt;
 }
@@ -651,7 +658,10 @@ Plan Search::runUnidirectional() {
 Plan Search::run() {
   if (auto inconsistent = checkTemporalNetwork()) return std::move(*inconsistent);
   if (auto invalid = addStartRoot()) return std::move(*invalid);
-  return variant_.bidirectional ? runBidirectional() : runUnidirectional();
+  // Without constraints at the end a backward tree would grow from arbitrary configurations:
+  // it cannot meet what held-still groups keep from earlier nodes, so one tree searches.
+  const bool informed_goal = !problem_.goalSet().empty() || !variant_.constraint_aware;
+  return variant_.bidirectional && informed_goal ? runBidirectional() : runUnidirectional();
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ Span makeSpan(double from, double to, std::string where,
               const std::vector<strategy::DomainConstraint>& constraints,
               const robot::RobotModel& robot, const robot::Scene& scene,
               std::vector<std::string>& skipped) {
-  Span span{from, to, std::move(where), {}};
+  Span span{from, to, std::move(where), {}, {}, {}};
   for (const auto& c : constraints) {
     if (isSensorQuantity(c.quantity)) {
       skipped.push_back(span.where + ": " + strategy::toShortString(c));

@@ -96,7 +96,9 @@ TEST(TdcspRrtTest, PlainBaselineResultsPassTheFullCheck) {
   const PlanningData data("tests/data/planning/sequential.yaml");
   const Plan plan = planWith(data, "birrt", 1, 5);
   // The baseline ignores the constraints while growing; whatever it returns was fully checked.
-  if (plan.solved()) EXPECT_TRUE(passesValidator(toTimedPath(plan), data));
+  if (plan.solved()) {
+    EXPECT_TRUE(passesValidator(toTimedPath(plan), data));
+  }
   EXPECT_TRUE(plan.solved() || plan.status == PlanStatus::kTimeout) << plan.message;
 }
 

@@ -20,8 +20,10 @@ namespace stratagem::planning {
 
 /// Which search a TdcspRrt runs.
 struct SearchVariant {
-  /// A backward tree from sampled goal configurations, joined by CONNECT; otherwise one
-  /// forward tree with the goal test on every new node.
+  /// A backward tree from sampled goal configurations, joined by CONNECT (the forward tree
+  /// also tests the goal itself); otherwise one forward tree with the goal test on every new
+  /// node. TDCSP-RRT searches with one tree when the end carries no constraints: a backward
+  /// tree from arbitrary configurations cannot meet what held-still groups keep.
   bool bidirectional = true;
   /// TDCSP-RRT. False: the plain baseline — no projection onto constraints, no temporal
   /// pruning, every joint some arc may move moves; each path the trees join is given the
