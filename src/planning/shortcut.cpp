@@ -104,8 +104,9 @@ class Shortcutter {
                      const Path& inner, const Eigen::VectorXd& q_j);
   /// Whether the step from -> to keeps every index within its step limit.
   bool withinStepLimits(const Eigen::VectorXd& from, const Eigen::VectorXd& to) const;
-  /// Whether no point collides.
-  bool collisionFree(const Path& points);
+  /// Whether no inner point and no point inside a step of q_i -> inner -> q_j collides
+  /// (the planner's collision_substeps per step).
+  bool collisionFree(const Eigen::VectorXd& q_i, const Path& inner, const Eigen::VectorXd& q_j);
   /// Replaces ticks i..j by the line in `steps` steps when it is valid and shorter (as many
   /// ticks: a shorter joint length); whether it did.
   bool tryLine(Tick i, Tick j, Tick steps, const std::vector<std::size_t>& arcs,
@@ -150,7 +151,11 @@ void Shortcutter::attempt() {
 bool Shortcutter::tryLine(Tick i, Tick j, Tick steps, const std::vector<std::size_t>& arcs,
                           const constraints::JointMask& mask) {
   const auto inner = line(i, j, steps, arcs, mask);
-  if (!inner || !collisionFree(*inner)) return false;
+  const Path& points = plan_.configurations;
+  if (!inner || !collisionFree(points[static_cast<std::size_t>(i)], *inner,
+                               points[static_cast<std::size_t>(j)])) {
+    return false;
+  }
   if (steps == j - i) {
     const Path& path = plan_.configurations;
     Path candidate{path[static_cast<std::size_t>(i)]};
@@ -216,13 +221,17 @@ bool Shortcutter::withinStepLimits(const Eigen::VectorXd& from, const Eigen::Vec
   return ((to - from).array().abs() <= problem_.stepLimits().array()).all();
 }
 
-bool Shortcutter::collisionFree(const Path& points) {
-  // Every point and the middle of every step between two of them.
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    for (int half = k == 0 ? 1 : 0; half < 2; ++half) {
+bool Shortcutter::collisionFree(const Eigen::VectorXd& q_i, const Path& inner,
+                                const Eigen::VectorXd& q_j) {
+  // Every inner point, and inside every step of q_i -> inner -> q_j the planner's substeps.
+  const int substeps = problem_.parameters().collision_substeps;
+  for (std::size_t k = 0; k <= inner.size(); ++k) {
+    const Eigen::VectorXd& from = k == 0 ? q_i : inner[k - 1];
+    const Eigen::VectorXd& to = k == inner.size() ? q_j : inner[k];
+    const int last = k == inner.size() ? substeps : substeps + 1;  // q_j itself is on the path
+    for (int s = 1; s <= last; ++s) {
       ++plan_.stats.collision_checks;
-      const Eigen::VectorXd q =
-          half == 0 ? Eigen::VectorXd(0.5 * (points[k - 1] + points[k])) : points[k];
+      const Eigen::VectorXd q = from + (static_cast<double>(s) / (substeps + 1)) * (to - from);
       robot::forwardKinematics(problem_.robot(), flag_workspace_.data, q);
       if (robot::inCollision(problem_.collision(), collision_, flag_workspace_.data)) return false;
     }

@@ -8,8 +8,21 @@
 /// the paper's experiments use). The same search without projection and pruning is the plain
 /// BiRRT baseline (the paper's "RRT" column).
 ///
-/// Time: one extension step is one tick; a step moves joint i by at most stepLimits()[i]. A
-/// step whose joints all must hold still (the active arcs allow no motion) is a wait.
+/// How we read the paper where it leaves room:
+/// - Time: one extension step is one tick; a step moves joint i by at most stepLimits()[i]
+///   (so the path at ticks keeps the velocity limits). A step whose joints all must hold still
+///   (the active arcs' `moving` groups leave nothing) is a wait.
+/// - K = Constraints(q) (fig. 6) is drawn once per extension, as in fig. 4, and drawn again
+///   only when one of its arcs can no longer cover the tick; a draw that lets nothing move is
+///   repeated a few times before it becomes a wait.
+/// - A new node's restrictions: the parent's, Remove-Inconsistent-Values for every arc whose
+///   constraints fail at the node (or in the middle of the step into it) and for every arc
+///   that holds a moved joint still, AC-3 to fixpoint, and the path's far end (target forward,
+///   start backward) cut to at least the node's tick.
+/// - RandomConfiguration (fig. 5): a time point that may still come is drawn uniformly; the
+///   sample is drawn from the regions of its arcs.
+/// - GoalTest waits at the goal (or at the trees' junction) as long as the restrictions say the
+///   end cannot come yet, then runs the full check (checkPath).
 
 #include <string_view>
 
