@@ -303,15 +303,23 @@ void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
         f = kArcStateViolated;
       }
     }
-    if (arc.restricts_motion && previous != nullptr) {
-      for (Eigen::Index i = 0; i < q.size(); ++i) {
-        if (!arc.movable[static_cast<std::size_t>(i)] && q[i] != (*previous)[i]) {
-          f |= kArcStepViolated;
-          break;
-        }
+    flags[k] = f;
+  }
+  if (previous != nullptr) setStepFlags(problem, *previous, q, flags);
+}
+
+void setStepFlags(const PlanningProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                  const Eigen::Ref<const Eigen::VectorXd>& q, std::span<std::uint8_t> flags) {
+  for (std::size_t k = 0; k < problem.arcCount(); ++k) {
+    const ArcModel& arc = problem.arc(k);
+    flags[k] &= static_cast<std::uint8_t>(~kArcStepViolated);
+    if (!arc.restricts_motion) continue;
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      if (!arc.movable[static_cast<std::size_t>(i)] && q[i] != previous[i]) {
+        flags[k] |= kArcStepViolated;
+        break;
       }
     }
-    flags[k] = f;
   }
 }
 

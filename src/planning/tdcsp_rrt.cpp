@@ -53,23 +53,6 @@ bool canCover(const Restrictions& r, VarId from, VarId to, Tick max_duration, Ti
   return false;
 }
 
-/// Sets the kArcStepViolated bit of every arc that holds a joint still that moved from
-/// `previous` to `q`.
-void setStepBits(const PlanningProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& previous,
-                 const Eigen::Ref<const Eigen::VectorXd>& q, std::span<std::uint8_t> flags) {
-  for (std::size_t k = 0; k < problem.arcCount(); ++k) {
-    const ArcModel& arc = problem.arc(k);
-    flags[k] &= static_cast<std::uint8_t>(~kArcStepViolated);
-    if (!arc.restricts_motion) continue;
-    for (Eigen::Index i = 0; i < q.size(); ++i) {
-      if (!arc.movable[static_cast<std::size_t>(i)] && q[i] != previous[i]) {
-        flags[k] |= kArcStepViolated;
-        break;
-      }
-    }
-  }
-}
-
 /// The TDCSP-RRT search of one solve.
 class Search {
  public:
@@ -560,7 +543,7 @@ std::optional<Plan> Search::joinedGoalTest(std::size_t forward_node, std::size_t
     const std::size_t row = flags.size();
     flags.insert(flags.end(), f.begin(), f.end());
     if (!configurations.empty()) {
-      setStepBits(problem_, configurations.back(), q, {flags.data() + row, f.size()});
+      setStepFlags(problem_, configurations.back(), q, {flags.data() + row, f.size()});
     }
     configurations.emplace_back(q);
   };

@@ -199,6 +199,11 @@ void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
                       const Eigen::VectorXd* previous, std::span<std::uint8_t> flags,
                       FlagWorkspace& workspace);
 
+/// Sets (or clears) the kArcStepViolated bit of every arc: set when the arc holds still a
+/// joint that differs between `previous` and `q`. Allocation-free.
+void setStepFlags(const PlanningProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                  const Eigen::Ref<const Eigen::VectorXd>& q, std::span<std::uint8_t> flags);
+
 /// The ArcViolation AC-3 needs for an arc's flags (a state violation implies the step one).
 temporal::ArcViolation toViolation(std::uint8_t flags);
 
