@@ -76,11 +76,11 @@ struct PlanOptions {
   std::optional<std::filesystem::path> robot;        ///< robot setup; the strategy's when unset
   std::optional<std::filesystem::path> scene;        ///< scene; the strategy's when unset
   std::vector<std::filesystem::path> package_paths;  ///< where package:// URIs resolve
-  std::filesystem::path output;                      ///< the trajectory JSON to write
-  std::string planner = "tdcsp-birrt";               ///< a planner name
-  planning::PlannerParameters parameters;            ///< seed, tick, step, projector, ...
-  double budget_s = 20;                              ///< planning time budget, seconds
-  bool shortcut = true;                              ///< shorten the path (keeps validity)
+  std::filesystem::path output;  ///< the trajectory JSON to write; empty: NAME.trajectory.json
+  std::string planner = "tdcsp-birrt";     ///< a planner name
+  planning::PlannerParameters parameters;  ///< seed, tick, step, projector, ...
+  double budget_s = 20;                    ///< planning time budget, seconds
+  bool shortcut = true;                    ///< shorten the path (keeps validity)
   bool retime = true;  ///< time it within velocity/acceleration limits (keeps node times valid)
   double acceleration = 4.0;  ///< joint acceleration limit for the timing, rad/s^2
 };

@@ -123,7 +123,8 @@ CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
       "Example:\n  stratagem plan data/strategies/pour_in.yaml --seed 3 -o "
       "pour_in.trajectory.json");
   cmd->add_option("STRATEGY", options.strategy, "Strategy YAML file")->required();
-  cmd->add_option("-o,--output", options.output, "Trajectory JSON to write")->required();
+  cmd->add_option("-o,--output", options.output,
+                  "Trajectory JSON to write (default: STRATEGY's name + .trajectory.json, here)");
   cmd->add_option("--robot", options.robot, "Robot setup YAML (default: the strategy's)");
   cmd->add_option("--scene", options.scene, "Scene YAML (default: the strategy's)");
   cmd->add_option("--planner", options.planner, "tdcsp-birrt | tdcsp-rrt | birrt | ompl-projected")

@@ -93,14 +93,16 @@ int runPlan(const PlanOptions& options) {
   const auto timed = options.retime ? planning::parameterizeTime(whole, final_plan, time_options)
                                     : planning::TimeParameterization{
                                           planning::toTimedPath(final_plan), false, "--no-retime"};
-  planning::writeTrajectory(options.output, timed.path, loaded.name, robot,
+  const std::filesystem::path output = options.output.empty()
+                                           ? std::filesystem::path(loaded.name + ".trajectory.json")
+                                           : options.output;
+  planning::writeTrajectory(output, timed.path, loaded.name, robot,
                             {options.planner, options.parameters.seed, plan.stats});
   std::cout << fmt::format("solved by {} ({})\n", options.planner, summary(plan.stats));
   std::cout << fmt::format(
-      "trajectory: {} points, {} s{} -> {}\n", timed.path.times.size(),
-      formatSeconds(timed.path.times.back()),
+      "trajectory: {} points, {:.3f} s{} -> {}\n", timed.path.times.size(), timed.path.times.back(),
       timed.within_acceleration_limits ? "" : fmt::format(" (tick timing kept: {})", timed.message),
-      options.output.string());
+      output.string());
   return kExitOk;
 }
 

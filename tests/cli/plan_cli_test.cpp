@@ -58,7 +58,7 @@ TEST(PlanCliTest, BadOptionsExitTwo) {
   EXPECT_EQ(runStratagem("plan '" + kSequential + "' -o /tmp/x.json --projector lbfgs").exit_code,
             2);
   EXPECT_EQ(runStratagem("plan '" + kSequential + "' -o /tmp/x.json --budget -1").exit_code, 2);
-  EXPECT_EQ(runStratagem("plan '" + kSequential + "'").exit_code, 2);  // no -o
+  EXPECT_EQ(runStratagem("plan").exit_code, 2);  // no strategy
 }
 
 }  // namespace
