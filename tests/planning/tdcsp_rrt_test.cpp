@@ -11,8 +11,8 @@
 namespace stratagem::planning {
 namespace {
 
-using test::PlanningData;
 using test::passesValidator;
+using test::PlanningData;
 
 Plan planWith(const PlanningData& data, const std::string& planner, std::uint64_t seed,
               double budget_s = 20) {
@@ -24,8 +24,7 @@ Plan planWith(const PlanningData& data, const std::string& planner, std::uint64_
 }
 
 /// Plans, then checks the raw path and the shortened, timed one with the validator.
-void expectValidPlan(const std::string& strategy, const std::string& planner,
-                     std::uint64_t seed) {
+void expectValidPlan(const std::string& strategy, const std::string& planner, std::uint64_t seed) {
   const PlanningData data(strategy);
   const Plan plan = planWith(data, planner, seed);
   ASSERT_TRUE(plan.solved()) << strategy << " " << planner << ": " << plan.message;
@@ -105,8 +104,10 @@ TEST(TdcspRrtTest, PlainBaselineResultsPassTheFullCheck) {
 TEST(TdcspRrtTest, StartInCollisionIsInvalidStart) {
   PlanningData data("tests/data/planning/sequential.yaml");
   // Fold the left elbow far enough to drive the hand into the torso or table.
-  data.start[(*data.robot.findGroup("H1"))[3]] = data.robot.lowerLimits()[(*data.robot.findGroup("H1"))[3]];
-  data.start[(*data.robot.findGroup("H1"))[1]] = data.robot.upperLimits()[(*data.robot.findGroup("H1"))[1]];
+  data.start[(*data.robot.findGroup("H1"))[3]] =
+      data.robot.lowerLimits()[(*data.robot.findGroup("H1"))[3]];
+  data.start[(*data.robot.findGroup("H1"))[1]] =
+      data.robot.upperLimits()[(*data.robot.findGroup("H1"))[1]];
   const PlanningProblem problem(data.robot, data.scene, data.expanded, data.start, {});
   const Plan plan = TdcspRrt(problem, {}).solve(Termination::timeBudget(2));
   EXPECT_NE(plan.status, PlanStatus::kSolved);
