@@ -12,6 +12,7 @@ namespace stratagem::planning {
 struct SearchTree::Index {
   static constexpr std::size_t kQuery = std::numeric_limits<std::size_t>::max();
   ompl::NearestNeighborsGNATNoThreadSafety<std::size_t> gnat;
+  std::vector<std::size_t> ties;  ///< nodes at the nearest distance (reused storage)
 };
 
 SearchTree::SearchTree(Eigen::VectorXd weights, std::size_t arc_count)
@@ -45,7 +46,12 @@ std::size_t SearchTree::add(std::int64_t parent, Tick tick, const Eigen::VectorX
 
 std::size_t SearchTree::nearest(const Eigen::VectorXd& q) const {
   query_ = q;
-  return index_->gnat.nearest(Index::kQuery);
+  const std::size_t any = index_->gnat.nearest(Index::kQuery);
+  // Equally near nodes are common (a wait repeats its parent's configuration), and which one
+  // GNAT returns depends on its own unseeded sampling: take the newest, for the same plan from
+  // the same seed.
+  index_->gnat.nearestR(Index::kQuery, distance(this->q(any), q), index_->ties);
+  return *std::max_element(index_->ties.begin(), index_->ties.end());
 }
 
 double SearchTree::distance(const Eigen::Ref<const Eigen::VectorXd>& a,

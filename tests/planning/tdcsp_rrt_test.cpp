@@ -91,6 +91,18 @@ TEST(TdcspRrtTest, SameSeedSamePlan) {
   EXPECT_EQ(a.node_ticks, b.node_ticks);
 }
 
+TEST(TdcspRrtTest, SameSeedSamePlanWhereWaitsRepeatConfigurations) {
+  // Waits give equally near tree nodes: the nearest-neighbour choice among them must not
+  // depend on anything but the seed.
+  const PlanningData data("tests/data/planning/parallel.yaml");
+  const Plan a = planWith(data, "tdcsp-birrt", 3, 30);
+  const Plan b = planWith(data, "tdcsp-birrt", 3, 30);
+  ASSERT_TRUE(a.solved() && b.solved());
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  EXPECT_EQ(a.configurations, b.configurations);
+  EXPECT_EQ(a.node_ticks, b.node_ticks);
+}
+
 TEST(TdcspRrtTest, PlainBaselineResultsPassTheFullCheck) {
   const PlanningData data("tests/data/planning/sequential.yaml");
   const Plan plan = planWith(data, "birrt", 1, 5);

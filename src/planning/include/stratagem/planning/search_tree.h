@@ -46,7 +46,7 @@ class SearchTree {
   std::span<const std::uint8_t> flags(std::size_t i) const {
     return {flags_.data() + i * arc_count_, arc_count_};
   }
-  /// The node nearest to q. Pre-condition: not empty.
+  /// The node nearest to q, the newest of equally near ones. Pre-condition: not empty.
   std::size_t nearest(const Eigen::VectorXd& q) const;
   /// The weighted distance between two configurations.
   double distance(const Eigen::Ref<const Eigen::VectorXd>& a,
