@@ -308,6 +308,20 @@ void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
   if (previous != nullptr) setStepFlags(problem, *previous, q, flags);
 }
 
+bool stepInteriorCollides(const PlanningProblem& problem, const Eigen::VectorXd& from,
+                          const Eigen::VectorXd& to, robot::CollisionData& collision,
+                          FlagWorkspace& workspace, std::uint64_t& checks) {
+  const int substeps = problem.parameters().collision_substeps;
+  for (int k = 1; k <= substeps; ++k) {
+    ++checks;
+    const double s = static_cast<double>(k) / (substeps + 1);
+    workspace.midpoint = from + s * (to - from);
+    robot::forwardKinematics(problem.robot(), workspace.midpoint_data, workspace.midpoint);
+    if (robot::inCollision(problem.collision(), collision, workspace.midpoint_data)) return true;
+  }
+  return false;
+}
+
 void setStepFlags(const PlanningProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& previous,
                   const Eigen::Ref<const Eigen::VectorXd>& q, std::span<std::uint8_t> flags) {
   for (std::size_t k = 0; k < problem.arcCount(); ++k) {

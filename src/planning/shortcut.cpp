@@ -223,18 +223,18 @@ bool Shortcutter::withinStepLimits(const Eigen::VectorXd& from, const Eigen::Vec
 
 bool Shortcutter::collisionFree(const Eigen::VectorXd& q_i, const Path& inner,
                                 const Eigen::VectorXd& q_j) {
-  // Every inner point, and inside every step of q_i -> inner -> q_j the planner's substeps.
-  const int substeps = problem_.parameters().collision_substeps;
+  // Every inner point, and inside every step of q_i -> inner -> q_j.
   for (std::size_t k = 0; k <= inner.size(); ++k) {
     const Eigen::VectorXd& from = k == 0 ? q_i : inner[k - 1];
     const Eigen::VectorXd& to = k == inner.size() ? q_j : inner[k];
-    const int last = k == inner.size() ? substeps : substeps + 1;  // q_j itself is on the path
-    for (int s = 1; s <= last; ++s) {
-      ++plan_.stats.collision_checks;
-      const Eigen::VectorXd q = from + (static_cast<double>(s) / (substeps + 1)) * (to - from);
-      robot::forwardKinematics(problem_.robot(), flag_workspace_.data, q);
-      if (robot::inCollision(problem_.collision(), collision_, flag_workspace_.data)) return false;
+    if (stepInteriorCollides(problem_, from, to, collision_, flag_workspace_,
+                             plan_.stats.collision_checks)) {
+      return false;
     }
+    if (k == inner.size()) break;  // q_j itself is on the path already
+    ++plan_.stats.collision_checks;
+    robot::forwardKinematics(problem_.robot(), flag_workspace_.data, to);
+    if (robot::inCollision(problem_.collision(), collision_, flag_workspace_.data)) return false;
   }
   return true;
 }

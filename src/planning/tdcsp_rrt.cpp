@@ -69,6 +69,9 @@ class Search {
   void selectArcs(const Side& side, const Restrictions& r, Tick t);
   /// selectArcs, drawn again (a few times) while the set lets nothing move.
   void drawArcs(const Side& side, const Restrictions& r, Tick t);
+  /// Whether arc m can cover tick t under the side's restrictions r (canCover on the side's
+  /// variables).
+  bool arcCanCover(const Side& side, const Restrictions& r, std::size_t m, Tick t) const;
   /// Whether every active arc can still cover tick t under r.
   bool activeArcsCover(const Side& side, const Restrictions& r, Tick t) const;
   void useArcs();
@@ -129,6 +132,8 @@ class Search {
   Eigen::VectorXd q_from_;
   Eigen::VectorXd q_new_;
   Eigen::VectorXd target_;
+  Eigen::VectorXd junction_;            ///< where the other tree connects to
+  Eigen::VectorXd constrained_sample_;  ///< a sample from the next time point's regions
   std::vector<std::uint8_t> flags_;
   std::vector<std::uint8_t> violations_;
   std::vector<Interval<Tick>> end_ticks_;
@@ -173,6 +178,8 @@ Search::Search(const PlanningProblem& problem, SearchVariant variant,
   q_from_.resize(robot_.dof());
   q_new_.resize(robot_.dof());
   target_.resize(robot_.dof());
+  junction_.resize(robot_.dof());
+  constrained_sample_.resize(robot_.dof());
 }
 
 const constraints::JointMask& Search::maskOf(const std::vector<std::uint8_t>& pattern) {
@@ -269,13 +276,9 @@ void Search::selectArcs(const Side& side, const Restrictions& r, Tick t) {
     std::swap(permutation_[i - 1], permutation_[rng_.index(i)]);
   }
   for (std::size_t m : permutation_) {
-    const ArcModel& arc = problem_.arc(m);
     const bool unordered = std::none_of(active_.begin(), active_.end(),
                                         [&](std::size_t e) { return problem_.ordered(m, e); });
-    if (!unordered) continue;
-    const VarId from = side.backward ? problem_.backwardVariable(arc.to) : arc.from;
-    const VarId to = side.backward ? problem_.backwardVariable(arc.from) : arc.to;
-    if (canCover(r, from, to, arc.max_duration, t)) active_.push_back(m);
+    if (unordered && arcCanCover(side, r, m, t)) active_.push_back(m);
   }
   useArcs();
 }
@@ -341,7 +344,8 @@ void Search::randomConfiguration(Side& side, Eigen::VectorXd& q) {
     for (std::size_t i = 0; i < active_pattern_.size(); ++i) active_pattern_[i] |= arc.movable[i];
   }
   const constraints::JointMask& mask = maskOf(active_pattern_);
-  Eigen::VectorXd sample = side.tree.q(near);
+  Eigen::VectorXd& sample = constrained_sample_;
+  sample = side.tree.q(near);
   constraints::uniformConfiguration(robot_, mask, sample, rng_);
   ++stats_.projections;
   const auto result = constraints::constrainedSample(
@@ -371,15 +375,9 @@ bool Search::addChild(Side& side, std::size_t parent, Tick tick, std::size_t& ad
   ++stats_.collision_checks;
   if (robot::inCollision(problem_.collision(), collision_data_, flag_workspace_.data)) return false;
   // Inside the step too: one step moves the geometry by up to a few centimetres.
-  const int substeps = problem_.parameters().collision_substeps;
-  for (int k = 1; k <= substeps; ++k) {
-    ++stats_.collision_checks;
-    const double s = static_cast<double>(k) / (substeps + 1);
-    flag_workspace_.midpoint = q_from_ + s * (q_new_ - q_from_);
-    robot::forwardKinematics(robot_, flag_workspace_.midpoint_data, flag_workspace_.midpoint);
-    if (robot::inCollision(problem_.collision(), collision_data_, flag_workspace_.midpoint_data)) {
-      return false;
-    }
+  if (stepInteriorCollides(problem_, q_from_, q_new_, collision_data_, flag_workspace_,
+                           stats_.collision_checks)) {
+    return false;
   }
   side.scratch = side.tree.restrictions(parent);
   if (variant_.constraint_aware) {
@@ -411,6 +409,13 @@ bool Search::pathReaches(Side& side, Tick tick) {
   return temporal::propagate(side.network, side.scratch, side.ac3);
 }
 
+bool Search::arcCanCover(const Side& side, const Restrictions& r, std::size_t m, Tick t) const {
+  const ArcModel& arc = problem_.arc(m);
+  const VarId from = side.backward ? problem_.backwardVariable(arc.to) : arc.from;
+  const VarId to = side.backward ? problem_.backwardVariable(arc.from) : arc.to;
+  return canCover(r, from, to, arc.max_duration, t);
+}
+
 void Search::drawArcs(const Side& side, const Restrictions& r, Tick t) {
   // Fig. 6 draws one random maximal set of arcs; prefer one that lets something move (held
   // still groups of parallel arcs can leave nothing), waiting only when a few draws fail.
@@ -422,12 +427,8 @@ void Search::drawArcs(const Side& side, const Restrictions& r, Tick t) {
 }
 
 bool Search::activeArcsCover(const Side& side, const Restrictions& r, Tick t) const {
-  return std::all_of(active_.begin(), active_.end(), [&](std::size_t m) {
-    const ArcModel& arc = problem_.arc(m);
-    const VarId from = side.backward ? problem_.backwardVariable(arc.to) : arc.from;
-    const VarId to = side.backward ? problem_.backwardVariable(arc.from) : arc.to;
-    return canCover(r, from, to, arc.max_duration, t);
-  });
+  return std::all_of(active_.begin(), active_.end(),
+                     [&](std::size_t m) { return arcCanCover(side, r, m, t); });
 }
 
 Step Search::step(Side& side, std::size_t from, const Eigen::VectorXd& target, std::size_t& added) {
@@ -602,9 +603,9 @@ Plan Search::runBidirectional() {
     const std::size_t forward_before = forward_.tree.size();
     std::size_t a_last = 0;
     if (extend(*a, a->tree.nearest(sample), sample, a_last) != Step::kBlocked) {
-      const Eigen::VectorXd junction = a->tree.q(a_last);
+      junction_ = a->tree.q(a_last);
       std::size_t b_last = 0;
-      if (extend(*b, b->tree.nearest(junction), junction, b_last) == Step::kReached) {
+      if (extend(*b, b->tree.nearest(junction_), junction_, b_last) == Step::kReached) {
         auto plan =
             a == &forward_ ? joinedGoalTest(a_last, b_last) : joinedGoalTest(b_last, a_last);
         if (plan) return std::move(*plan);

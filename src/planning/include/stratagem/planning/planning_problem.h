@@ -199,6 +199,13 @@ void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
                       const Eigen::VectorXd* previous, std::span<std::uint8_t> flags,
                       FlagWorkspace& workspace);
 
+/// Whether a point strictly inside the step from -> to collides: parameters().collision_substeps
+/// evenly spaced points are checked (the ends are the caller's). Uses workspace.midpoint and
+/// workspace.midpoint_data; adds the checks made to `checks`. Allocation-free.
+bool stepInteriorCollides(const PlanningProblem& problem, const Eigen::VectorXd& from,
+                          const Eigen::VectorXd& to, robot::CollisionData& collision,
+                          FlagWorkspace& workspace, std::uint64_t& checks);
+
 /// Sets (or clears) the kArcStepViolated bit of every arc: set when the arc holds still a
 /// joint that differs between `previous` and `q`. Allocation-free.
 void setStepFlags(const PlanningProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& previous,
