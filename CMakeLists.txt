@@ -49,6 +49,7 @@ add_subdirectory(src/robot)
 add_subdirectory(src/constraints)
 add_subdirectory(src/validation)
 add_subdirectory(src/planning)
+add_subdirectory(src/experiments)
 add_subdirectory(src/cli)
 
 if(STRATAGEM_BUILD_TESTS)

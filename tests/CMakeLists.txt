@@ -3,6 +3,8 @@ include(GoogleTest)
 
 # The heap-allocation counter of the allocation-free tests: add it to a test's SOURCES.
 set(STRATAGEM_ALLOCATION_COUNTER ${CMAKE_CURRENT_SOURCE_DIR}/support/allocation_counter.cpp)
+# Scratch directories for tests that write files: add it to a test's SOURCES.
+set(STRATAGEM_TEMP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support/temp_dir.cpp)
 
 # One test executable per module: stratagem_test(NAME SOURCES a_test.cpp ... LIBS stratagem::x ...)
 function(stratagem_test name)
@@ -23,4 +25,5 @@ add_subdirectory(robot)
 add_subdirectory(constraints)
 add_subdirectory(validation)
 add_subdirectory(planning)
+add_subdirectory(experiments)
 add_subdirectory(cli)

@@ -86,4 +86,21 @@ struct PlanOptions {
 };
 /// `stratagem plan`: plans a strategy and writes the trajectory (exit 1 when no plan).
 int runPlan(const PlanOptions& options);
+
+/// Options of `stratagem bench`.
+struct BenchCommandOptions {
+  std::filesystem::path suite;                ///< the suite YAML (data/experiments.yaml)
+  std::vector<std::string> experiments;       ///< ids to run; all when empty
+  std::vector<std::string> planners;          ///< planners to run; all when empty
+  int runs = 10;                              ///< seeds 1..runs per experiment and planner
+  double budget_s = 20;                       ///< time budget of each run, seconds
+  int threads = 0;                            ///< runs at once; 0: one per core
+  planning::PlannerParameters parameters;     ///< for every run (the seed is the run's)
+  std::optional<std::filesystem::path> json;  ///< write stratagem.bench/1 JSON here
+  bool markdown = false;                      ///< print the table as Markdown
+};
+
+/// `stratagem bench`: runs the suite and prints Table II beside the paper's figures (exit 1
+/// when the validator refused a solution).
+int runBench(const BenchCommandOptions& options);
 }  // namespace stratagem::cli

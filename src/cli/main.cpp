@@ -108,6 +108,8 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& options) {
   return cmd;
 }
 
+void addPlannerParameters(CLI::App* cmd, stratagem::planning::PlannerParameters& p);
+
 CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
   auto* cmd = app.add_subcommand("plan", "Plan a strategy on a robot in a scene (TDCSP-RRT)");
   cmd->footer(
@@ -129,11 +131,24 @@ CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
   cmd->add_option("--scene", options.scene, "Scene YAML (default: the strategy's)");
   cmd->add_option("--planner", options.planner, "tdcsp-birrt | tdcsp-rrt | birrt | ompl-projected")
       ->capture_default_str();
-  auto& p = options.parameters;
-  cmd->add_option("--seed", p.seed, "Random seed (same seed, same plan)")->capture_default_str();
+  cmd->add_option("--seed", options.parameters.seed, "Random seed (same seed, same plan)")
+      ->capture_default_str();
   cmd->add_option("--budget", options.budget_s, "Planning time budget, seconds")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  addPlannerParameters(cmd, options.parameters);
+  cmd->add_option("--acceleration", options.acceleration,
+                  "Joint acceleration limit of the timing, rad/s^2")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("!--no-shortcut", options.shortcut, "Keep the path as planned");
+  cmd->add_flag("!--no-retime", options.retime, "Keep the planner's tick timing");
+  addPackagePaths(cmd, options.package_paths);
+  return cmd;
+}
+
+/// The planner's tuning options, shared by `plan` and `bench`.
+void addPlannerParameters(CLI::App* cmd, stratagem::planning::PlannerParameters& p) {
   cmd->add_option("--tick", p.tick_seconds, "Planner time step, seconds")->capture_default_str();
   cmd->add_option("--velocity-scale", p.velocity_scale,
                   "Fraction of the URDF velocity limits one tick may use, (0, 1]")
@@ -154,13 +169,38 @@ CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
       ->capture_default_str();
   cmd->add_option("--projector", p.projector, "newton (damped Gauss-Newton) | rgd (the paper's)")
       ->capture_default_str();
-  cmd->add_option("--acceleration", options.acceleration,
-                  "Joint acceleration limit of the timing, rad/s^2")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_flag("!--no-shortcut", options.shortcut, "Keep the path as planned");
-  cmd->add_flag("!--no-retime", options.retime, "Keep the planner's tick timing");
-  addPackagePaths(cmd, options.package_paths);
+}
+
+CLI::App* addBench(CLI::App& app, BenchCommandOptions& options) {
+  auto* cmd = app.add_subcommand(
+      "bench", "Run the paper's experiments (Table II) and compare with its figures");
+  cmd->footer(
+      "Plans every experiment of the suite --runs times per planner, with seeds 1..N, and\n"
+      "re-checks every solution with the independent validator (a solution `check` refuses\n"
+      "is a failure). Prints per experiment and planner the success rate within --budget, the\n"
+      "median, p10 and p90 planning time of the successful runs, and the paper's figures\n"
+      "beside them (TDCSP-RRT for tdcsp-birrt/tdcsp-rrt, RRT for birrt; the paper's budget was\n"
+      "20 s on a Core 2 Duo 2.4 GHz). Runs are spread over --threads (one run per thread):\n"
+      "a run's result does not depend on it. Exit 0, or 1 when the validator refused a\n"
+      "solution, 2 on bad input.\n\n"
+      "Examples:\n  stratagem bench --experiments A,D2.1 --runs 20\n"
+      "  stratagem bench --runs 100 --json bench.json --markdown");
+  cmd->add_option("--suite", options.suite, "Suite YAML: experiments, planners, paper figures")
+      ->capture_default_str();
+  cmd->add_option("--experiments", options.experiments, "Experiment ids to run (default: all)")
+      ->delimiter(',');
+  cmd->add_option("--planners", options.planners,
+                  "Planners to run (default: each experiment's own list)")
+      ->delimiter(',');
+  cmd->add_option("--runs", options.runs, "Runs (seeds 1..N) per experiment and planner")
+      ->capture_default_str();
+  cmd->add_option("--budget", options.budget_s, "Time budget of each run, seconds")
+      ->capture_default_str();
+  cmd->add_option("--threads", options.threads, "Runs at once, one per thread (0: one per core)")
+      ->capture_default_str();
+  cmd->add_option("--json", options.json, "Write the results as stratagem.bench/1 JSON");
+  cmd->add_flag("--markdown", options.markdown, "Print the table as Markdown");
+  addPlannerParameters(cmd, options.parameters);
   return cmd;
 }
 
@@ -186,6 +226,9 @@ int main(int argc, char** argv) {
   const CLI::App* check_cmd = addCheck(app, check);
   PlanOptions plan;
   const CLI::App* plan_cmd = addPlan(app, plan);
+  BenchCommandOptions bench;
+  bench.suite = STRATAGEM_DATA_DIR "/experiments.yaml";
+  const CLI::App* bench_cmd = addBench(app, bench);
 
   try {
     app.parse(argc, argv);
@@ -199,5 +242,6 @@ int main(int argc, char** argv) {
   if (robot_cmds.check->parsed()) return guarded([&] { return runRobotCheck(robot_check); });
   if (check_cmd->parsed()) return guarded([&] { return runCheck(check); });
   if (plan_cmd->parsed()) return guarded([&] { return runPlan(plan); });
+  if (bench_cmd->parsed()) return guarded([&] { return runBench(bench); });
   return kExitBadInput;
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <span>
 #include <vector>
@@ -43,16 +44,37 @@ constexpr int kGoalAttempts = 200;
 /// Fraction of the exact bound used for the manifold step (floating-point room).
 constexpr double kDeltaMargin = 0.99;
 
-/// Silences OMPL's console while it lives (OMPL's log level is process-wide).
+/// Silences OMPL's console while at least one instance lives, in any thread (OMPL's log level
+/// is process-wide: the last one to go restores it).
 class QuietOmpl {
  public:
-  QuietOmpl() : previous_(ompl::msg::getLogLevel()) { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
-  ~QuietOmpl() { ompl::msg::setLogLevel(previous_); }
+  QuietOmpl() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (count()++ == 0) {
+      previous() = ompl::msg::getLogLevel();
+      ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    }
+  }
+  ~QuietOmpl() {
+    const std::lock_guard<std::mutex> lock(mutex());
+    if (--count() == 0) ompl::msg::setLogLevel(previous());
+  }
   QuietOmpl(const QuietOmpl&) = delete;
   QuietOmpl& operator=(const QuietOmpl&) = delete;
 
  private:
-  ompl::msg::LogLevel previous_;
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& count() {
+    static int c = 0;
+    return c;
+  }
+  static ompl::msg::LogLevel& previous() {
+    static ompl::msg::LogLevel level = ompl::msg::LOG_INFO;
+    return level;
+  }
 };
 
 /// Whether arc k is a split node constraint: its duration is exactly [0, 0].

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include "temp_dir.h"
+
 namespace stratagem::test {
 
 /// What one run of the executable gave.
@@ -15,24 +17,5 @@ struct RunResult {
 
 /// Runs `stratagem ARGS` (ARGS as shell words, already quoted as needed).
 RunResult runStratagem(const std::string& args);
-
-/// A fresh empty directory for one test, removed when the object dies.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  /// The directory.
-  const std::filesystem::path& path() const { return path_; }
-  /// Writes `text` to NAME inside the directory and returns its path.
-  std::filesystem::path write(const std::string& name, const std::string& text) const;
-
- private:
-  std::filesystem::path path_;
-};
-
-/// The text of a file.
-std::string readFile(const std::filesystem::path& file);
 
 }  // namespace stratagem::test

@@ -1,0 +1,24 @@
+# The experiments of the paper's section VIII as a benchmark suite (`stratagem bench`): each a
+# strategy planned on its own robot and scene, the planners that run it, and the paper's
+# Table II figures (Core 2 Duo 2.4 GHz, 20 s budget; median planning time in seconds and the
+# success rate). `tdcsp` is the paper's TDCSP-RRT column, compared with our tdcsp-birrt and
+# tdcsp-rrt; `rrt` is its plain RRT column, compared with our birrt (the same search without
+# the constraints, each path given the full check). time_above_s: the paper gives "> that".
+# ompl-projected (OMPL's ProjectedStateSpace + RRTConnect) runs where every segment of the
+# linearised strategy is a single arc. Paths are relative to this file.
+experiments:
+  - id: A
+    title: pour-in
+    strategy: strategies/pour_in.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt, ompl-projected]
+    paper: {tdcsp: {time_s: 5.3, success: 0.90}}
+  - id: B
+    title: powerful pouring
+    strategy: strategies/powerful_pouring.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt, ompl-projected]
+    paper: {tdcsp: {time_s: 6.2, success: 0.98}}
+  - id: D2.1
+    title: slide, orientation fixed
+    strategy: strategies/d2_1_slide.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt, birrt, ompl-projected]
+    paper: {tdcsp: {time_s: 1.12, success: 0.99}, rrt: {time_above_s: 20, success: 0}}

@@ -1,0 +1,116 @@
+// `stratagem bench`: the paper's experiments as a benchmark (Table II), ours beside the paper's.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "commands.h"
+#include "stratagem/core/error.h"
+#include "stratagem/experiments/bench_report.h"
+#include "stratagem/experiments/bench_runner.h"
+#include "stratagem/experiments/suite.h"
+
+namespace stratagem::cli {
+namespace {
+
+std::string clockText(double seconds) {
+  const auto s = static_cast<long long>(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}h{:02}m", s / 3600, s / 60 % 60)
+                   : fmt::format("{}m{:02}s", s / 60, s % 60);
+}
+
+/// A progress bar with an ETA on a terminal (stderr); elsewhere a line at every tenth.
+class ProgressBar {
+ public:
+  ProgressBar() : terminal_(isatty(STDERR_FILENO) != 0) {}
+  void show(const experiments::BenchProgress& p) {
+    const double eta = p.elapsed_s / p.done * (p.total - p.done);
+    const std::string text =
+        fmt::format("{}/{} runs, {} solved, {} elapsed, ETA {}", p.done, p.total, p.successes,
+                    clockText(p.elapsed_s), clockText(eta));
+    if (terminal_) {
+      const int filled = 30 * p.done / p.total;
+      std::cerr << fmt::format("\r[{}{}] {}   ", std::string(filled, '#'),
+                               std::string(30 - filled, '.'), text)
+                << std::flush;
+    } else if (10 * p.done / p.total > 10 * (p.done - 1) / p.total) {
+      std::cerr << text << "\n";
+    }
+  }
+  void clear() {
+    if (terminal_) std::cerr << "\r" << std::string(100, ' ') << "\r" << std::flush;
+  }
+
+ private:
+  bool terminal_;
+};
+
+experiments::BenchOptions runnerOptions(const BenchCommandOptions& options) {
+  if (options.runs < 1)
+    throw InputError({}, "must be at least 1", "--runs", std::to_string(options.runs));
+  if (!(options.budget_s > 0)) {
+    throw InputError({}, "must be positive", "--budget", fmt::format("{}", options.budget_s));
+  }
+  if (options.threads < 0) {
+    throw InputError({}, "must be 0 (one per core) or more", "--threads",
+                     std::to_string(options.threads));
+  }
+  try {
+    planning::checkParameters(options.parameters);
+  } catch (const UsageError& e) {
+    throw InputError({}, e.what(), "planner parameters");
+  }
+  experiments::BenchOptions runner;
+  runner.runs = options.runs;
+  runner.budget_s = options.budget_s;
+  runner.threads = options.threads > 0
+                       ? options.threads
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  runner.parameters = options.parameters;
+  return runner;
+}
+
+}  // namespace
+
+int runBench(const BenchCommandOptions& options) {
+  experiments::BenchOptions runner = runnerOptions(options);
+  const experiments::Suite suite = experiments::selectExperiments(
+      experiments::loadSuite(options.suite), options.experiments, options.planners);
+  std::size_t rows = 0;
+  for (const auto& e : suite.experiments) rows += e.planners.size();
+  std::cerr << fmt::format(
+      "{} experiment(s), {} row(s), {} run(s) per row, budget {} s, {} thread(s)\n",
+      suite.experiments.size(), rows, runner.runs, runner.budget_s, runner.threads);
+  ProgressBar bar;
+  runner.progress = [&bar](const experiments::BenchProgress& p) { bar.show(p); };
+  const experiments::BenchResult result = experiments::runBench(suite, runner);
+  bar.clear();
+
+  const std::string machine = experiments::machineDescription();
+  std::cout << fmt::format("{} runs per row, budget {} s, {} thread(s), {} in all; {}\n\n",
+                           runner.runs, runner.budget_s, runner.threads, clockText(result.wall_s),
+                           machine);
+  std::cout << experiments::formatTable(
+      suite, result,
+      options.markdown ? experiments::TableStyle::kMarkdown : experiments::TableStyle::kText);
+  int refused = 0;
+  for (const auto& row : result.rows) {
+    refused += row.invalid;
+    if (!row.first_failure.empty() && row.successes < row.runs) {
+      std::cout << fmt::format("{} {}: first failure {}\n", suite.experiments[row.experiment].id,
+                               row.planner, row.first_failure);
+    }
+  }
+  if (options.json) {
+    std::ofstream out(*options.json);
+    out << experiments::benchJson(suite, result, runner, machine);
+    if (!out) throw InputError({options.json->string()}, "cannot write the benchmark JSON");
+    std::cout << "results: " << options.json->string() << "\n";
+  }
+  return refused > 0 ? kExitNegative : kExitOk;
+}
+
+}  // namespace stratagem::cli

@@ -1,0 +1,180 @@
+#include "stratagem/experiments/bench_report.h"
+
+#include <fmt/format.h>
+#include <sys/utsname.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+namespace stratagem::experiments {
+namespace {
+
+std::string cpuModel() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) != 0) continue;
+    const std::size_t colon = line.find(':');
+    if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+  }
+  return {};
+}
+
+std::string todayUtc() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  return fmt::format("{:04}-{:02}-{:02}", utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday);
+}
+
+std::string seconds(double s) {
+  return s < 10 ? fmt::format("{:.3f}", s) : fmt::format("{:.1f}", s);
+}
+
+std::string percent(double rate) { return fmt::format("{:.0f}%", 100 * rate); }
+
+std::string paperTime(const PaperFigure* figure) {
+  if (figure == nullptr) return "";
+  if (figure->time_s) return seconds(*figure->time_s);
+  if (figure->time_above_s) return fmt::format(">{:g}", *figure->time_above_s);
+  return "–";
+}
+
+std::string paperSuccess(const PaperFigure* figure) {
+  if (figure == nullptr) return "";
+  return figure->success ? percent(*figure->success) : "–";
+}
+
+/// The speed-up over the paper: its median time over ours ("" without both).
+std::string speedUp(const PaperFigure* figure, const RowSummary& row) {
+  if (figure == nullptr || !row.time || !figure->time_s || row.time->median <= 0) return "";
+  const double ratio = *figure->time_s / row.time->median;
+  return ratio >= 10 ? fmt::format("{:.0f}x", ratio) : fmt::format("{:.2g}x", ratio);
+}
+
+std::vector<std::vector<std::string>> tableCells(const Suite& suite, const BenchResult& result) {
+  std::vector<std::vector<std::string>> cells{{"experiment", "planner", "success", "paper",
+                                               "median s", "p10 s", "p90 s", "paper s", "speed-up",
+                                               "refused by check"}};
+  for (const RowSummary& row : result.rows) {
+    const Experiment& experiment = suite.experiments[row.experiment];
+    const PaperFigure* figure = paperFigureFor(experiment, row.planner);
+    const bool unsupported = row.unsupported == row.runs;
+    cells.push_back(
+        {experiment.title.empty() ? experiment.id : experiment.id + " " + experiment.title,
+         row.planner,
+         unsupported
+             ? "unsupported"
+             : fmt::format("{}/{} ({})", row.successes, row.runs, percent(row.successRate())),
+         paperSuccess(figure), row.time ? seconds(row.time->median) : "–",
+         row.time ? seconds(row.time->p10) : "–", row.time ? seconds(row.time->p90) : "–",
+         paperTime(figure), speedUp(figure, row), std::to_string(row.invalid)});
+  }
+  return cells;
+}
+
+/// One line of the table from cells already padded to their column's width.
+std::string joinRow(const std::vector<std::string>& row, TableStyle style) {
+  std::string line = style == TableStyle::kMarkdown ? "| " : "";
+  for (const std::string& cell : row) {
+    line += cell;
+    line += style == TableStyle::kMarkdown ? " | " : "  ";
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line + "\n";
+}
+
+/// Display width: the characters, not the bytes (the dash is three bytes in UTF-8).
+std::size_t width(const std::string& text) {
+  std::size_t n = 0;
+  for (const unsigned char c : text) n += (c & 0xC0) != 0x80 ? 1 : 0;
+  return n;
+}
+
+nlohmann::json paperJson(const PaperFigure& figure) {
+  nlohmann::json paper = nlohmann::json::object();
+  if (figure.time_s) paper["time_s"] = *figure.time_s;
+  if (figure.time_above_s) paper["time_above_s"] = *figure.time_above_s;
+  if (figure.success) paper["success"] = *figure.success;
+  return paper;
+}
+
+}  // namespace
+
+std::string machineDescription() {
+  std::string description = cpuModel();
+  description += fmt::format("{}{} logical cores", description.empty() ? "" : ", ",
+                             std::thread::hardware_concurrency());
+  utsname system{};
+  if (uname(&system) == 0) description += fmt::format(", {} {}", system.sysname, system.release);
+  return description;
+}
+
+std::string formatTable(const Suite& suite, const BenchResult& result, TableStyle style) {
+  auto cells = tableCells(suite, result);
+  std::vector<std::size_t> widths(cells.front().size(), 0);
+  for (auto& row : cells) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      widths[c] = std::max(widths[c], width(row[c]));
+    }
+  }
+  for (auto& row : cells) {
+    for (std::size_t c = 0; c < row.size(); ++c)
+      row[c] += std::string(widths[c] - width(row[c]), ' ');
+  }
+  std::string table = joinRow(cells.front(), style);
+  if (style == TableStyle::kMarkdown) {
+    std::vector<std::string> rule;
+    for (const std::size_t w : widths) rule.emplace_back(w, '-');
+    table += joinRow(rule, style);
+  }
+  for (std::size_t r = 1; r < cells.size(); ++r) table += joinRow(cells[r], style);
+  return table;
+}
+
+std::string benchJson(const Suite& suite, const BenchResult& result, const BenchOptions& options,
+                      const std::string& machine) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const RowSummary& row : result.rows) {
+    const Experiment& experiment = suite.experiments[row.experiment];
+    nlohmann::json entry{{"experiment", experiment.id},
+                         {"title", experiment.title},
+                         {"strategy", experiment.strategy.string()},
+                         {"planner", row.planner},
+                         {"runs", row.runs},
+                         {"successes", row.successes},
+                         {"invalid", row.invalid},
+                         {"unsupported", row.unsupported}};
+    entry["time_s"] = row.time ? nlohmann::json{{"median", row.time->median},
+                                                {"p10", row.time->p10},
+                                                {"p90", row.time->p90}}
+                               : nlohmann::json(nullptr);
+    if (const PaperFigure* figure = paperFigureFor(experiment, row.planner)) {
+      entry["paper"] = paperJson(*figure);
+    }
+    if (!row.first_failure.empty()) entry["first_failure"] = row.first_failure;
+    rows.push_back(std::move(entry));
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  for (const RunOutcome& run : result.runs) {
+    runs.push_back({{"experiment", suite.experiments[run.experiment].id},
+                    {"planner", run.planner},
+                    {"seed", run.seed},
+                    {"status", planning::toString(run.status)},
+                    {"valid", run.valid},
+                    {"time_s", run.time_s},
+                    {"iterations", run.stats.iterations},
+                    {"tree_nodes", run.stats.tree_nodes},
+                    {"failure", run.failure}});
+  }
+  const nlohmann::json document{
+      {"format", "stratagem.bench/1"}, {"machine", machine},      {"date", todayUtc()},
+      {"budget_s", options.budget_s},  {"runs", options.runs},    {"threads", options.threads},
+      {"wall_s", result.wall_s},       {"rows", std::move(rows)}, {"results", std::move(runs)}};
+  return document.dump(2) + "\n";
+}
+
+}  // namespace stratagem::experiments
