@@ -17,8 +17,28 @@ experiments:
     strategy: strategies/powerful_pouring.yaml
     planners: [tdcsp-birrt, tdcsp-rrt, ompl-projected]
     paper: {tdcsp: {time_s: 6.2, success: 0.98}}
+  - id: D1
+    title: two arms, switch time found
+    strategy: strategies/d1_parallel.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt, birrt]
+    paper: {tdcsp: {time_s: 3.7, success: 0.95}, rrt: {time_s: 5.8, success: 0.81}}
   - id: D2.1
     title: slide, orientation fixed
     strategy: strategies/d2_1_slide.yaml
     planners: [tdcsp-birrt, tdcsp-rrt, birrt, ompl-projected]
     paper: {tdcsp: {time_s: 1.12, success: 0.99}, rrt: {time_above_s: 20, success: 0}}
+  - id: D2.2
+    title: slide, free about z
+    strategy: strategies/d2_2_slide.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt, birrt, ompl-projected]
+    paper: {tdcsp: {time_s: 3.0, success: 0.98}, rrt: {time_above_s: 20}}
+  - id: D2.3
+    title: slide, orientation free
+    strategy: strategies/d2_3_slide.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt, birrt, ompl-projected]
+    paper: {tdcsp: {time_s: 9.8, success: 0.33}, rrt: {time_above_s: 20}}
+  - id: D3
+    title: along an axis, through an area
+    strategy: strategies/d3_axis.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt, birrt, ompl-projected]
+    paper: {tdcsp: {time_s: 2.2, success: 1.00}, rrt: {time_above_s: 20}}

@@ -54,6 +54,10 @@ experiments::BenchOptions runnerOptions(const BenchCommandOptions& options) {
   if (!(options.budget_s > 0)) {
     throw InputError({}, "must be positive", "--budget", fmt::format("{}", options.budget_s));
   }
+  if (options.baseline_runs < 0) {
+    throw InputError({}, "must be 0 (as --runs) or more", "--baseline-runs",
+                     std::to_string(options.baseline_runs));
+  }
   if (options.threads < 0) {
     throw InputError({}, "must be 0 (one per core) or more", "--threads",
                      std::to_string(options.threads));
@@ -65,6 +69,7 @@ experiments::BenchOptions runnerOptions(const BenchCommandOptions& options) {
   }
   experiments::BenchOptions runner;
   runner.runs = options.runs;
+  runner.baseline_runs = options.baseline_runs;
   runner.budget_s = options.budget_s;
   runner.threads = options.threads > 0
                        ? options.threads
@@ -90,9 +95,11 @@ int runBench(const BenchCommandOptions& options) {
   bar.clear();
 
   const std::string machine = experiments::machineDescription();
-  std::cout << fmt::format("{} runs per row, budget {} s, {} thread(s), {} in all; {}\n\n",
-                           runner.runs, runner.budget_s, runner.threads, clockText(result.wall_s),
-                           machine);
+  const std::string baseline =
+      runner.baseline_runs > 0 ? fmt::format(" ({} for birrt)", runner.baseline_runs) : "";
+  std::cout << fmt::format("{} runs per row{}, budget {} s, {} thread(s), {} in all; {}\n\n",
+                           runner.runs, baseline, runner.budget_s, runner.threads,
+                           clockText(result.wall_s), machine);
   std::cout << experiments::formatTable(
       suite, result,
       options.markdown ? experiments::TableStyle::kMarkdown : experiments::TableStyle::kText);

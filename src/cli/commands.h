@@ -93,6 +93,7 @@ struct BenchCommandOptions {
   std::vector<std::string> experiments;       ///< ids to run; all when empty
   std::vector<std::string> planners;          ///< planners to run; all when empty
   int runs = 10;                              ///< seeds 1..runs per experiment and planner
+  int baseline_runs = 0;                      ///< runs of the plain baseline rows (0: --runs)
   double budget_s = 20;                       ///< time budget of each run, seconds
   int threads = 0;                            ///< runs at once; 0: one per core
   planning::PlannerParameters parameters;     ///< for every run (the seed is the run's)

@@ -194,6 +194,10 @@ CLI::App* addBench(CLI::App& app, BenchCommandOptions& options) {
       ->delimiter(',');
   cmd->add_option("--runs", options.runs, "Runs (seeds 1..N) per experiment and planner")
       ->capture_default_str();
+  cmd->add_option("--baseline-runs", options.baseline_runs,
+                  "Runs of the plain baseline (birrt) rows, which mostly last the whole budget "
+                  "(0: --runs)")
+      ->capture_default_str();
   cmd->add_option("--budget", options.budget_s, "Time budget of each run, seconds")
       ->capture_default_str();
   cmd->add_option("--threads", options.threads, "Runs at once, one per thread (0: one per core)")

@@ -59,10 +59,13 @@ struct Job {
   std::uint64_t seed;
 };
 
-std::vector<Job> jobsOf(const Suite& suite, int runs) {
+std::vector<Job> jobsOf(const Suite& suite, const BenchOptions& options) {
   std::vector<Job> jobs;
   for (std::size_t e = 0; e < suite.experiments.size(); ++e) {
     for (const std::string& planner : suite.experiments[e].planners) {
+      const int runs = planner == kBaselinePlanner && options.baseline_runs > 0
+                           ? options.baseline_runs
+                           : options.runs;
       for (int seed = 1; seed <= runs; ++seed) {
         jobs.push_back({e, planner, static_cast<std::uint64_t>(seed)});
       }
@@ -111,6 +114,7 @@ void checkOptions(const BenchOptions& options) {
   if (options.runs < 1) throw UsageError("runBench: runs must be >= 1");
   if (!(options.budget_s > 0)) throw UsageError("runBench: budget_s must be > 0");
   if (options.threads < 1) throw UsageError("runBench: threads must be >= 1");
+  if (options.baseline_runs < 0) throw UsageError("runBench: baseline_runs must be >= 0");
   planning::checkParameters(options.parameters);
 }
 
@@ -118,7 +122,7 @@ void checkOptions(const BenchOptions& options) {
 
 BenchResult runBench(const Suite& suite, const BenchOptions& options) {
   checkOptions(options);
-  const std::vector<Job> jobs = jobsOf(suite, options.runs);
+  const std::vector<Job> jobs = jobsOf(suite, options);
   const Clock::time_point began = Clock::now();
   BenchResult result;
   result.runs.resize(jobs.size());

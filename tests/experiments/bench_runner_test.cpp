@@ -82,6 +82,23 @@ TEST(BenchRunnerTest, ThreadsDoNotChangeAnyRunsResult) {
   }
 }
 
+TEST(BenchRunnerTest, BaselineRowsMayHaveTheirOwnRunCount) {
+  const test::TempDir dir;
+  const Suite suite =
+      loadSuite(dir.write("suite.yaml", "experiments:\n  - id: S\n    strategy: " + kPlanning +
+                                            "sequential.yaml\n"
+                                            "    planners: [tdcsp-rrt, birrt]\n"));
+  BenchOptions options;
+  options.runs = 2;
+  options.baseline_runs = 1;
+  options.budget_s = 1;
+  const BenchResult result = runBench(suite, options);
+  ASSERT_EQ(result.rows.size(), 2u);
+  EXPECT_EQ(result.rows[0].runs, 2);
+  EXPECT_EQ(result.rows[1].planner, "birrt");
+  EXPECT_EQ(result.rows[1].runs, 1);
+}
+
 TEST(BenchRunnerTest, SummaryCountsFailuresOfEachKind) {
   std::vector<RunOutcome> runs(5);
   const planning::PlanStatus statuses[] = {

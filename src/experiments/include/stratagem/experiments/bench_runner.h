@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "stratagem/experiments/suite.h"
@@ -59,9 +60,14 @@ struct BenchProgress {
   double elapsed_s = 0;  ///< wall time since the benchmark began
 };
 
+/// The plain baseline's planner name (its runs mostly end at the budget).
+inline constexpr std::string_view kBaselinePlanner = "birrt";
+
 /// How a suite is run.
 struct BenchOptions {
-  int runs = 10;                           ///< seeds 1..runs per experiment and planner (>= 1)
+  int runs = 10;  ///< seeds 1..runs per experiment and planner (>= 1)
+  /// Seeds 1..baseline_runs for the plain baseline's rows instead (0: runs).
+  int baseline_runs = 0;
   double budget_s = 20;                    ///< time budget of each run, seconds (> 0)
   int threads = 1;                         ///< runs made at once, one per thread (>= 1)
   planning::PlannerParameters parameters;  ///< for every run; the seed is the run's
