@@ -7,6 +7,10 @@ name: arm6_ft_hand
 urdf: arm6_ft_hand.urdf
 manipulators:
   H1: {base: base_link, tip: tcp}
+  # the fingertips: centre of the distal link's tip sphere (radius 0.009, 0.041 m along the link)
+  Tip1: {base: base_link, tip: bh_f1_distal, tcp: {xyz: [0.041, 0, 0]}}
+  Tip2: {base: base_link, tip: bh_f2_distal, tcp: {xyz: [0.041, 0, 0]}}
+  Tip3: {base: base_link, tip: bh_f3_distal, tcp: {xyz: [0.041, 0, 0]}}
 hands:
   G1: {joints: [bh_spread, bh_f1_prox, bh_f2_prox, bh_f3_prox]}
 sensors:

@@ -1,5 +1,6 @@
 # Force-grasp scene for data/robots/arm6_ft_hand.yaml (experiment C): a small block lying on a table
-# (not held), right below the hand's start position. Table top at z = 0.75.
+# (not held: a fixed obstacle, since the planner has no contact model), right below the hand's start
+# position. Table top at z = 0.75, block top at z = 0.80.
 objects:
   Table:
     pose: {xyz: [0.70, 0.0, 0.73]}
@@ -11,3 +12,6 @@ objects:
     shape: {box: [0.08, 0.05, 0.05]}
     features:
       top: {xyz: [0, 0, 0.025]}
+      # grasp axes on the top face: z down (the approach), x along the block's 5 cm width (its y);
+      # a hand TCP in this orientation has F3 and F1/F2 on either side of that width
+      grip: {xyz: [0, 0, 0.025], rpy_deg: [180, 0, 90]}
