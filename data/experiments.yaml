@@ -17,6 +17,11 @@ experiments:
     strategy: strategies/powerful_pouring.yaml
     planners: [tdcsp-birrt, tdcsp-rrt, ompl-projected]
     paper: {tdcsp: {time_s: 6.2, success: 0.98}}
+  - id: C
+    title: force grasp
+    strategy: strategies/force_grasp.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt, birrt]
+    paper: {tdcsp: {time_s: 2.7, success: 1.00}}
   - id: D1
     title: two arms, switch time found
     strategy: strategies/d1_parallel.yaml

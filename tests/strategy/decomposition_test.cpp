@@ -77,9 +77,15 @@ TEST(DecompositionTest, LinearisesTheExamples) {
                                               "pouring/at_cup", "tilted"));
   const auto grasp =
       decomposeAtCutNodes(loadStrategy(test_support::exampleStrategy("force_grasp.yaml")));
-  ASSERT_EQ(grasp.size(), 3u);
-  EXPECT_THAT(idsOf(grasp[1]), ElementsAre("above_object", "descend_done", "grasp", "grasped"));
-  ASSERT_EQ(grasp[1].conditional_arcs.size(), 2u);
+  // descend_done has node constraints: a cut there too, each conditional arc kept in the
+  // segment that holds both its ends.
+  ASSERT_EQ(grasp.size(), 4u);
+  EXPECT_THAT(idsOf(grasp[1]), ElementsAre("above_object", "descend_done"));
+  ASSERT_EQ(grasp[1].conditional_arcs.size(), 1u);
+  EXPECT_EQ(grasp[1].conditional_arcs[0].to, "above_object");
+  EXPECT_THAT(idsOf(grasp[2]), ElementsAre("descend_done", "grasp", "grasped"));
+  ASSERT_EQ(grasp[2].conditional_arcs.size(), 1u);
+  EXPECT_EQ(grasp[2].conditional_arcs[0].to, "grasp");
 }
 
 }  // namespace

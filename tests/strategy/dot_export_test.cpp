@@ -59,7 +59,7 @@ TEST(DotExportTest, DrawsConditionalArcsGreyAndDashedWithTheirPriority) {
               HasSubstr("moving: none"));
   EXPECT_THAT(
       lineStarting(dot, "\"grasped\" ["),
-      HasSubstr("xlabel=\"G1 joints ∈ box@world min_deg[0,40,40,40] max_deg[0,140,140,140]"));
+      HasSubstr("xlabel=\"G1 joints ∈ box@world min_deg[0,64,64,64] max_deg[0,70,70,70]"));
 }
 
 TEST(DotExportTest, LabelsSubStrategyArcsWithTheirName) {

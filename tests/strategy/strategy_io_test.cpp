@@ -71,7 +71,8 @@ TEST(StrategyIoTest, LoadsForceGrasp) {
   EXPECT_EQ(contact.condition[0].region.min, (std::vector<double>{-kInf, -kInf, 5}));
   const Node& grasped = *g.findNode("grasped");
   EXPECT_TRUE(grasped.constraints[0].region.box_in_degrees);
-  EXPECT_EQ(grasped.constraints[0].region.max, (std::vector<double>{0, 140, 140, 140}));
+  EXPECT_EQ(grasped.constraints[0].region.min, (std::vector<double>{0, 64, 64, 64}));
+  EXPECT_EQ(grasped.constraints[0].region.max, (std::vector<double>{0, 70, 70, 70}));
   EXPECT_EQ(g.arcs[2].moving, std::vector<std::string>{});
 }
 
