@@ -1,0 +1,7 @@
+# Learning (DESIGN.md): demonstrations, segmentation, region fitting, strategy learning.
+# Never depends on planning or validation.
+file(GLOB learning_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+stratagem_module(learning
+  SOURCES ${learning_sources}
+  PUBLIC_DEPS stratagem::core stratagem::strategy stratagem::robot Eigen3::Eigen
+  PRIVATE_DEPS stratagem::yaml_io)
