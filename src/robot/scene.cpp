@@ -175,9 +175,13 @@ const SceneObject* Scene::findObject(std::string_view name) const {
 
 Scene loadScene(const std::filesystem::path& file) {
   const yaml_io::Document document = yaml_io::parseFile(file, "scene file");
-  const MapReader map(Field::root(document), {"objects", "start_deg"});
+  return readScene(Field::root(document));
+}
+
+Scene readScene(const yaml_io::Field& field) {
+  const MapReader map(field, {"objects", "start_deg"});
   Scene scene;
-  scene.file = document.file;
+  scene.file = field.document->file;
   if (const Field* objects = map.find("objects")) {
     for (const NamedField& entry : readNamedMap(*objects, "object")) {
       scene.objects.push_back(readObject(entry));

@@ -9,4 +9,4 @@ stratagem_test(robot_tests
 # Scenes and collision checking.
 stratagem_test(collision_tests
   SOURCES scene_test.cpp frames_test.cpp collision_test.cpp ${STRATAGEM_ALLOCATION_COUNTER}
-  LIBS stratagem::robot fcl)
+  LIBS stratagem::robot stratagem::yaml_io fcl)

@@ -7,6 +7,7 @@
 
 #include "collision_support.h"
 #include "stratagem/core/pose.h"
+#include "stratagem/yaml_io/yaml_reader.h"
 
 namespace stratagem::robot {
 namespace {
@@ -189,6 +190,89 @@ TEST(SceneTest, HeldByValueIsNamed) {
     EXPECT_EQ(e.value(), "H9");
     EXPECT_THAT(e.problem(), HasSubstr("(L, R)"));
   }
+}
+
+/// The scene written inline under `scene:` in a document named demo.yaml.
+Scene inlineScene(const std::string& text) {
+  const yaml_io::Document doc{"demo.yaml", {}, YAML::Load(text)};
+  return readScene(yaml_io::MapReader(yaml_io::Field::root(doc), {"scene"}).required("scene"));
+}
+
+TEST(SceneTest, ReadsAnInlineScene) {
+  const Scene scene = inlineScene(
+      "scene:\n  objects:\n    Cup:\n      shape: {cylinder: {radius: 0.04, length: 0.1}}\n"
+      "      held_by: H2\n  start_deg: {H2: [1, 2]}\n");
+  EXPECT_EQ(scene.file, "demo.yaml");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  EXPECT_EQ(scene.objects[0].where.line, 3);
+  EXPECT_EQ(scene.objects[0].held_by, "H2");
+  EXPECT_THAT(scene.start_deg[0].values, ElementsAre(1, 2));
+  try {
+    inlineScene("scene:\n  objects:\n    Cup: {shape: {box: [1, 1, 1]}, colour: red}\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "demo.yaml");
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.key(), "colour");
+  }
+  EXPECT_THROW(inlineScene("scene: [1, 2]\n"), InputError);
+}
+
+void expectSameObject(const SceneObject& a, const SceneObject& b) {
+  SCOPED_TRACE(a.name);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.shape.kind, b.shape.kind);
+  EXPECT_EQ(a.shape.size, b.shape.size);
+  EXPECT_TRUE(a.pose.isApprox(b.pose, 1e-12));
+  ASSERT_EQ(a.features.size(), b.features.size());
+  for (const auto& [name, frame] : a.features) {
+    EXPECT_TRUE(frame.isApprox(b.features.at(name), 1e-12)) << name;
+  }
+  EXPECT_EQ(a.held_by, b.held_by);
+  EXPECT_TRUE(a.grasp.isApprox(b.grasp, 1e-12));
+}
+
+TEST(SceneTest, EmitsWhatItReads) {
+  for (const auto& file :
+       {sourcePath("data/scenes/kitchen_demo.yaml"), sourcePath("data/scenes/table_grasp.yaml"),
+        testScene("accepted_forms.yaml")}) {
+    SCOPED_TRACE(file.string());
+    const Scene original = loadScene(file);
+    YAML::Emitter out;
+    out << YAML::BeginMap << YAML::Key << "scene" << YAML::Value;
+    emitScene(out, original);
+    out << YAML::EndMap;
+    const Scene reread = inlineScene(out.c_str());
+    ASSERT_EQ(original.objects.size(), reread.objects.size());
+    for (std::size_t i = 0; i < original.objects.size(); ++i) {
+      expectSameObject(original.objects[i], reread.objects[i]);
+    }
+    ASSERT_EQ(original.start_deg.size(), reread.start_deg.size());
+    for (std::size_t i = 0; i < original.start_deg.size(); ++i) {
+      EXPECT_EQ(original.start_deg[i].group, reread.start_deg[i].group);
+      EXPECT_EQ(original.start_deg[i].values, reread.start_deg[i].values);
+    }
+  }
+}
+
+TEST(SceneTest, EmitsTheSceneFormat) {
+  Scene scene;
+  SceneObject ball;
+  ball.name = "Ball";
+  ball.shape.kind = CollisionShape::Kind::kSphere;
+  ball.shape.size.x() = 0.5;
+  ball.pose.translation() = Eigen::Vector3d(0, 0, 0.25);
+  scene.objects.push_back(ball);
+  YAML::Emitter out;
+  emitScene(out, scene);
+  EXPECT_EQ(std::string(out.c_str()),
+            "objects:\n  Ball:\n    pose: {xyz: [0, 0, 0.25]}\n    shape: {sphere: {radius: 0.5}}");
+  YAML::Emitter empty;
+  emitScene(empty, Scene{});
+  EXPECT_EQ(std::string(empty.c_str()), "{}");
+  scene.objects[0].shape.kind = CollisionShape::Kind::kMesh;
+  YAML::Emitter mesh;
+  EXPECT_THROW(emitScene(mesh, scene), UsageError);
 }
 
 }  // namespace

@@ -16,6 +16,14 @@
 #include "stratagem/core/error.h"
 #include "stratagem/robot/robot_model.h"
 
+namespace YAML {
+class Emitter;
+}  // namespace YAML
+
+namespace stratagem::yaml_io {
+struct Field;
+}  // namespace stratagem::yaml_io
+
 namespace stratagem::robot {
 
 /// A rigid object of a scene.
@@ -53,6 +61,17 @@ struct Scene {
 /// feature names, names containing '.', an object named "world", `grasp` without `held_by`, and
 /// start values that are not finite numbers. The robot-dependent checks are validateScene's.
 Scene loadScene(const std::filesystem::path& file);
+
+/// Reads a scene written inline in another file (a demonstration's `scene:`): `field` must be a
+/// mapping in the scene format. Checks and errors as loadScene's; `file` of the result is the
+/// display name of the file the field is in. Include stratagem/yaml_io/yaml_reader.h to call it.
+Scene readScene(const yaml_io::Field& field);
+
+/// Writes the scene as a mapping in the scene format at the emitter's position (objects in
+/// order, poses as xyz and rpy_deg, identity poses and empty parts left out), so that readScene
+/// gives it back up to rounding of the rotations. Pre-condition: every shape is a box, sphere or
+/// cylinder (a mesh throws UsageError). Include yaml-cpp/yaml.h to call it.
+void emitScene(YAML::Emitter& out, const Scene& scene);
 
 /// Checks a scene against a robot; throws InputError at the scene line when an object's
 /// `held_by` names no manipulator, an object's name is also a link, manipulator, hand or sensor

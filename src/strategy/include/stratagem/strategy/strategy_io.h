@@ -1,7 +1,8 @@
 #pragma once
-/// @file Strict loading of strategy YAML files (FORMATS.md, "Strategy").
+/// @file Strict loading and writing of strategy YAML files (FORMATS.md, "Strategy").
 
 #include <filesystem>
+#include <string>
 
 #include "stratagem/strategy/strategy_graph.h"
 
@@ -17,5 +18,21 @@ namespace stratagem::strategy {
 /// self-including sub-strategy files, and arcs that are not a DAG from start to target (see
 /// checkStructure). Node ids may not contain '/' or '#' (kept for generated ids).
 StrategyGraph loadStrategy(const std::filesystem::path& file);
+
+/// The strategy file text of `graph` (FORMATS.md "Strategy"), such that loading it gives the
+/// same graph back: same name, nodes, arcs and conditional arcs in the same order, every number
+/// exact (shortest form, `.inf` for infinite bounds), angles in the `_deg` keys they were read
+/// from. `robot`, `scene` and each sub-strategy's file (its graph's `source`, or the `path` as
+/// written when the sub-graph has no source) are written relative to `folder`, the folder the
+/// text will be saved in; with an empty `folder` they are written as they are held. Defaults
+/// are left out (a `[0, .inf]` duration, a `world` region frame, an identity offset, an
+/// infinite `z` range). Comments and key order of the file the graph came from are not kept.
+/// Pre-condition: the graph is one loadStrategy can give (checkStructure holds, ids without
+/// '/' or '#'); an empty duration or window has no file form and throws UsageError.
+std::string strategyYaml(const StrategyGraph& graph, const std::filesystem::path& folder = {});
+
+/// Writes strategyYaml(graph, file's folder) to `file` (sub-strategy files are referenced, not
+/// written). Throws InputError when the file cannot be written.
+void writeStrategy(const std::filesystem::path& file, const StrategyGraph& graph);
 
 }  // namespace stratagem::strategy
