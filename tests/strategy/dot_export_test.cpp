@@ -57,9 +57,8 @@ TEST(DotExportTest, DrawsConditionalArcsGreyAndDashedWithTheirPriority) {
               HasSubstr("taillabel=\"0\""));
   EXPECT_THAT(lineStarting(dot, "\"descend_done\" -> \"grasp\" [label=\"[0, 0.5] s"),
               HasSubstr("moving: none"));
-  EXPECT_THAT(
-      lineStarting(dot, "\"grasped\" ["),
-      HasSubstr("xlabel=\"G1 joints ∈ box@world min_deg[0,64,64,64] max_deg[0,70,70,70]"));
+  EXPECT_THAT(lineStarting(dot, "\"grasped\" ["),
+              HasSubstr("xlabel=\"G1 joints ∈ box@world min_deg[0,64,64,64] max_deg[0,70,70,70]"));
 }
 
 TEST(DotExportTest, LabelsSubStrategyArcsWithTheirName) {
