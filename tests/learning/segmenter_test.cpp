@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <numbers>
 #include <string>
 
 #include "stratagem/core/error.h"
@@ -27,22 +27,30 @@ struct Move {
   double t0, t1;  // seconds
   Eigen::Vector3d from, to;
   double yaw_from, yaw_to;  // radians
+  double dip;               // in [0, 1): the speed at mid-move drops by this fraction
 };
+
+/// The warped time of a move: slows it down by `dip` at tau = 0.5 (a distractor that is no
+/// keyframe), keeping 0 and 1 fixed.
+double warp(double tau, double dip) {
+  tau = std::clamp(tau, 0.0, 1.0);
+  return tau + dip * std::sin(2 * std::numbers::pi * tau) / (2 * std::numbers::pi);
+}
 
 /// The object's pose at t: on the last move that has begun, or at the first waypoint.
 PoseSample poseAt(const std::vector<Move>& moves, double t) {
   const Move* move = &moves.front();
   for (const Move& m : moves)
     if (m.t0 <= t) move = &m;
-  const double s = minimumJerk((t - move->t0) / (move->t1 - move->t0));
+  const double s = minimumJerk(warp((t - move->t0) / (move->t1 - move->t0), move->dip));
   const double yaw = move->yaw_from + s * (move->yaw_to - move->yaw_from);
   return {move->from + s * (move->to - move->from),
           Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))};
 }
 
-/// Random minimum-jerk moves between `segments` + 1 waypoints, with a brief pause between
-/// moves and a rest at both ends. The true keyframes are the start, the centre of each pause
-/// and the end.
+/// Random minimum-jerk moves between `segments` + 1 waypoints, half of them slowing down
+/// mid-move, with a brief pause between moves and a rest at both ends. The true keyframes are the
+/// start, the centre of each pause and the end.
 std::vector<Move> randomMoves(Rng& rng, int segments, std::vector<double>& keyframes) {
   std::vector<Move> moves;
   Eigen::Vector3d at(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(0.8, 1.0));
@@ -52,7 +60,8 @@ std::vector<Move> randomMoves(Rng& rng, int segments, std::vector<double>& keyfr
     Eigen::Vector3d direction(rng.normal(), rng.normal(), 0.3 * rng.normal());
     const Eigen::Vector3d to = at + rng.uniform(0.15, 0.4) * direction.normalized();
     const double turn = rng.uniform(-0.7, 0.7), duration = rng.uniform(0.8, 1.6);
-    moves.push_back({t, t + duration, at, to, yaw, yaw + turn});
+    const double dip = rng.bernoulli(0.5) ? 0.7 : 0.0;
+    moves.push_back({t, t + duration, at, to, yaw, yaw + turn, dip});
     const double pause = rng.uniform(0.15, 0.35);
     if (k + 1 < segments) keyframes.push_back(t + duration + pause / 2);
     at = to;
