@@ -1,6 +1,7 @@
 # Bimanual pour-in with powerful pouring (paper, experiment B): pour_in.yaml with its third
 # arc (tilting above the cup) replaced by the sub-strategy pouring.yaml. The arc also carries
-# its own duration, which holds between the sub-strategy's start and target.
+# its own duration, which holds between the sub-strategy's start and target (the
+# sub-strategy's arcs imply it, so the planner can still plan the sub-strategy arc by arc).
 strategy: powerful_pouring
 robot: ../robots/bimanual_lwr.yaml
 scene: ../scenes/kitchen.yaml

@@ -163,6 +163,7 @@ void PlanningProblem::compileArcs() {
       }
       arc.constraints.push_back(resolve(robot_, scene_, c));
       arc.projectable = arc.projectable || arc.constraints.back().isProjectable();
+      arc.measures_motion = arc.measures_motion || !arc.constraints.back().isProjectable();
     }
     arc.set = constraints::ConstraintSet(arc.constraints);
     arc.restricts_motion = source.moving.has_value();
@@ -256,16 +257,23 @@ FlagWorkspace::FlagWorkspace(const PlanningProblem& problem)
       value(std::max<Eigen::Index>(16, problem.robot().dof())),
       error(std::max<Eigen::Index>(16, problem.robot().dof())),
       midpoint(problem.robot().dof()),
-      midpoint_data(problem.robot()) {}
+      midpoint_data(problem.robot()),
+      previous_data(problem.robot()),
+      near(problem.robot().dof()) {}
 
 namespace {
 
-/// Whether every constraint of the arc holds at the configuration of `data`: exactly
-/// (tolerance < 0), or within an error norm of `tolerance`.
+/// Which constraints of an arc an evaluation looks at.
+enum class Part { kAll, kState, kMotion };
+
+/// Whether every constraint of the arc (of `part`: all, those of the configuration alone, or
+/// those of the motion) holds at the configuration of `data`: exactly (tolerance < 0), or
+/// within an error norm of `tolerance`.
 bool arcHolds(const PlanningProblem& problem, const ArcModel& arc, const robot::RobotData& data,
               const constraints::EvaluationContext& context, FlagWorkspace& workspace,
-              double tolerance) {
+              double tolerance, Part part = Part::kAll) {
   for (const auto& c : arc.constraints) {
+    if (part != Part::kAll && c.isProjectable() != (part == Part::kState)) continue;
     auto value = workspace.value.head(c.dimension());
     auto error = workspace.error.head(c.errorDimension());
     const bool holds =
@@ -279,33 +287,66 @@ bool arcHolds(const PlanningProblem& problem, const ArcModel& arc, const robot::
 
 void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
                       const Eigen::VectorXd* previous, std::span<std::uint8_t> flags,
-                      FlagWorkspace& workspace) {
+                      FlagWorkspace& workspace, StepTime time) {
   const robot::RobotModel& robot = problem.robot();
   robot::forwardKinematics(robot, workspace.data, q);
-  constraints::EvaluationContext context;
-  if (previous != nullptr) {
-    context.previous = previous;
-    context.dt = problem.parameters().tick_seconds;
-    workspace.midpoint = 0.5 * (q + *previous);
-  }
+  const constraints::EvaluationContext at_rest;
   bool midpoint_ready = false;
   for (std::size_t k = 0; k < problem.arcCount(); ++k) {
     const ArcModel& arc = problem.arc(k);
-    std::uint8_t f =
-        arcHolds(problem, arc, workspace.data, context, workspace, -1) ? 0 : kArcStateViolated;
-    if (f == 0 && previous != nullptr && !arc.constraints.empty()) {
+    // The motion constraints are checked along the step (stepKeepsMotion), the others at q.
+    const Part at_q = previous != nullptr && arc.measures_motion ? Part::kState : Part::kAll;
+    std::uint8_t f = arcHolds(problem, arc, workspace.data, at_rest, workspace, -1, at_q)
+                         ? 0
+                         : kArcStateViolated;
+    // The middle of the step lies inside an arc of positive duration that covers q; a [0, 0]
+    // arc (a node's constraints) holds at an instant, so only q itself is its business.
+    const bool spans_steps = arc.max_duration > 0;
+    if (f == 0 && previous != nullptr && arc.projectable && spans_steps) {
       if (!midpoint_ready) {
+        workspace.midpoint = 0.5 * (q + *previous);
         robot::forwardKinematics(robot, workspace.midpoint_data, workspace.midpoint);
         midpoint_ready = true;
       }
-      if (!arcHolds(problem, arc, workspace.midpoint_data, context, workspace,
-                    kMidpointTolerance)) {
+      if (!arcHolds(problem, arc, workspace.midpoint_data, at_rest, workspace, kMidpointTolerance,
+                    Part::kState)) {
         f = kArcStateViolated;
       }
+    }
+    if (f == 0 && previous != nullptr && arc.measures_motion &&
+        !stepKeepsMotion(problem, k, q, *previous, time, workspace, !spans_steps)) {
+      f = kArcStateViolated;
     }
     flags[k] = f;
   }
   if (previous != nullptr) setStepFlags(problem, *previous, q, flags);
+}
+
+bool stepKeepsMotion(const PlanningProblem& problem, std::size_t k, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& previous, StepTime time, FlagWorkspace& workspace,
+                     bool at_q_only) {
+  // Relative length of the chord that stands for the velocity at a point of the step.
+  constexpr double kChord = 1e-4;
+  const robot::RobotModel& robot = problem.robot();
+  const ArcModel& arc = problem.arc(k);
+  const bool into_q = time == StepTime::kIntoQ;
+  const Eigen::VectorXd& first = into_q ? previous : q;
+  const Eigen::VectorXd& second = into_q ? q : previous;
+  const constraints::EvaluationContext context{
+      &workspace.near, kChord * problem.parameters().tick_seconds, {}};
+  // At the first end, the middle and the second end of the step, each through the chord that
+  // ends there (s: where on the step, from first to second).
+  const auto holdsAt = [&](double s, const robot::RobotData& data) {
+    workspace.near = first + (s - kChord) * (second - first);
+    return arcHolds(problem, arc, data, context, workspace, -1, Part::kMotion);
+  };
+  if (!holdsAt(into_q ? 1.0 : 0.0, workspace.data)) return false;
+  if (at_q_only) return true;
+  robot::forwardKinematics(robot, workspace.previous_data, previous);
+  workspace.midpoint = 0.5 * (first + second);
+  robot::forwardKinematics(robot, workspace.midpoint_data, workspace.midpoint);
+  return holdsAt(0.5, workspace.midpoint_data) &&
+         holdsAt(into_q ? 0.0 : 1.0, workspace.previous_data);
 }
 
 bool stepInteriorCollides(const PlanningProblem& problem, const Eigen::VectorXd& from,

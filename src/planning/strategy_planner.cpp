@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "stratagem/core/error.h"
 #include "stratagem/planning/ompl_projected_planner.h"
 #include "stratagem/planning/tdcsp_rrt.h"
 #include "stratagem/strategy/decomposition.h"
+#include "stratagem/strategy/temporal_mapping.h"
+#include "stratagem/temporal/stn.h"
 
 namespace stratagem::planning {
 namespace {
@@ -19,11 +22,104 @@ strategy::StrategyGraph shiftedSegment(strategy::StrategyGraph segment, double s
   return segment;
 }
 
-/// A time budget for one attempt: twice an equal share of what remains.
-Termination attemptTermination(const Termination& outer, int segments_left) {
+/// Whether the windows and durations of `graph` imply that t(to) - t(from) lies in `allowed`, in
+/// ticks (a sufficient test: on the convex hull of every window and duration, with no node
+/// before the start).
+bool impliesDuration(const strategy::StrategyGraph& graph, const std::string& from,
+                     const std::string& to, const TimeUnion& allowed, double tick) {
+  const strategy::TemporalMapping mapping = strategy::toTemporalNetwork(graph, tick);
+  const temporal::TemporalNetwork& network = mapping.network;
+  std::vector<temporal::DifferenceBound> bounds;
+  const auto hull = [&](temporal::VarId a, temporal::VarId b, const TickUnion& range) {
+    if (range.empty()) return false;
+    if (range.intervals().back().hi < kTickInfinity)
+      bounds.push_back({a, b, range.intervals().back().hi});
+    if (range.intervals().front().lo > -kTickInfinity)
+      bounds.push_back({b, a, -range.intervals().front().lo});
+    return true;
+  };
+  for (temporal::VarId v = 1; v < network.variableCount(); ++v) bounds.push_back({v, 0, 0});
+  for (const auto& window : network.windows()) {
+    if (!hull(temporal::kStartVar, window.var, window.allowed)) return false;
+  }
+  for (const auto& duration : network.durations()) {
+    if (!hull(duration.from, duration.to, duration.allowed)) return false;
+  }
+  temporal::DistanceMatrix distances(network.variableCount());
+  const std::vector<std::uint32_t> tags(bounds.size(), 0);
+  if (!distances.closeAll(bounds, tags)) return false;  // inconsistent: the planner says so
+  const auto a = mapping.variableOf(from);
+  const auto b = mapping.variableOf(to);
+  if (!a || !b) return false;
+  const Tick hi = distances.distance(*a, *b);
+  const Tick lo = -distances.distance(*b, *a);
+  const TickUnion ticks = strategy::toTicks(allowed, tick);
+  return std::any_of(ticks.intervals().begin(), ticks.intervals().end(),
+                     [&](const Interval<Tick>& i) { return i.lo <= lo && hi <= i.hi; });
+}
+
+/// `expanded` without the arcs that hold nothing but a duration the rest of the strategy
+/// implies (an arc parallel to a chain that bounds it anyway, such as a sub-strategy arc's own
+/// duration or a window inside a sub-strategy, which becomes an arc from its start). Leaving
+/// them out changes no solution, and kept they would join the chain's ends and hide its cut
+/// nodes from decomposeAtCutNodes.
+strategy::StrategyGraph withoutImpliedDurations(strategy::StrategyGraph graph, double tick) {
+  for (std::size_t k = graph.arcs.size(); k-- > 0;) {
+    const strategy::Arc arc = graph.arcs[k];
+    if (!arc.constraints.empty() || arc.moving || arc.sub_strategy) continue;
+    strategy::StrategyGraph rest = graph;
+    rest.arcs.erase(rest.arcs.begin() + static_cast<std::ptrdiff_t>(k));
+    if (impliesDuration(rest, arc.from, arc.to, arc.duration, tick)) graph = std::move(rest);
+  }
+  return graph;
+}
+
+/// Whether two regions are written the same.
+bool sameRegion(const strategy::Region& a, const strategy::Region& b) {
+  return a.type == b.type && a.frame == b.frame && a.offset.xyz == b.offset.xyz &&
+         a.offset.rpy_deg == b.offset.rpy_deg && a.min == b.min && a.max == b.max &&
+         a.box_in_degrees == b.box_in_degrees && a.radius == b.radius && a.z == b.z &&
+         a.half_angle_deg == b.half_angle_deg;
+}
+
+/// Whether two constraints are written the same (where they are written aside).
+bool sameConstraint(const strategy::DomainConstraint& a, const strategy::DomainConstraint& b) {
+  return a.object == b.object && a.quantity == b.quantity && sameRegion(a.region, b.region);
+}
+
+/// The segments with every cut node's constraints, at the end of the segment before it, joined
+/// by those of the arcs that leave it in the segment after it: such an arc covers the cut
+/// node's time, so the configuration a segment ends at must satisfy it too (else the next
+/// segment starts where one of its arcs is already violated, and can only fail).
+std::vector<strategy::StrategyGraph> withCutGoals(std::vector<strategy::StrategyGraph> segments) {
+  for (std::size_t k = 0; k + 1 < segments.size(); ++k) {
+    strategy::Node& cut = segments[k].nodes.back();
+    for (const strategy::Arc& arc : segments[k + 1].arcs) {
+      if (arc.from != cut.id) continue;
+      for (const auto& c : arc.constraints) {
+        const bool known = std::any_of(cut.constraints.begin(), cut.constraints.end(),
+                                       [&](const auto& d) { return sameConstraint(c, d); });
+        if (!known) cut.constraints.push_back(c);
+      }
+    }
+  }
+  return segments;
+}
+
+/// Iterations of the first attempt at a later segment (see planStrategy).
+constexpr std::uint64_t kFirstAttemptIterations = 500;
+
+/// The termination of one attempt: twice an equal share of the time that remains, and at most
+/// `iterations` iterations (0: no cap).
+Termination attemptTermination(const Termination& outer, int segments_left,
+                               std::uint64_t iterations) {
   const double remaining = outer.budgetSeconds() - outer.elapsedSeconds();
-  if (!std::isfinite(remaining)) return Termination();
-  return Termination::timeBudget(std::max(0.0, std::min(remaining, 2 * remaining / segments_left)));
+  Termination attempt;
+  if (std::isfinite(remaining)) {
+    attempt =
+        Termination::timeBudget(std::max(0.0, std::min(remaining, 2 * remaining / segments_left)));
+  }
+  return iterations > 0 ? attempt.withIterationCap(iterations) : attempt;
 }
 
 /// Appends a segment's plan (its first configuration is the previous one's last).
@@ -61,11 +157,19 @@ std::unique_ptr<Planner> makePlanner(const std::string& name, const PlanningProb
 Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
                   const strategy::StrategyGraph& expanded, const Eigen::VectorXd& start,
                   const StrategyPlanOptions& options, const Termination& termination) {
-  const auto segments = strategy::decomposeAtCutNodes(expanded);
-  const int count = static_cast<int>(segments.size());
   const double tick = options.parameters.tick_seconds;
+  const auto segments =
+      withCutGoals(strategy::decomposeAtCutNodes(withoutImpliedDurations(expanded, tick)));
+  const int count = static_cast<int>(segments.size());
   std::vector<Plan> plans(segments.size());
   std::vector<int> attempts(segments.size(), 0);
+  // A later segment fails mostly where the goal of the one before left it with no way on (a
+  // dead end no budget cures), rarely because it needs long: its attempts from one start begin
+  // with few iterations, doubled with every attempt and every return to it, so dead ends are
+  // left soon and a segment that needs long still gets it (iterations, not seconds: the same
+  // seed gives the same plan whatever the machine's load). The first segment, with nothing
+  // before it to re-plan, is not capped.
+  std::vector<int> returns(segments.size(), 0);
   PlanStats stats;
   Plan last;
   int i = 0;
@@ -79,7 +183,10 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
     const PlanningProblem problem(
         robot, scene, shiftedSegment(segments[i], static_cast<double>(start_tick) * tick), from,
         parameters);
-    last = makePlanner(options.planner, problem)->solve(attemptTermination(termination, count - i));
+    const int doublings = std::min(attempts[i] + returns[i], 40);
+    const std::uint64_t iterations = i == 0 ? 0 : kFirstAttemptIterations << doublings;
+    last = makePlanner(options.planner, problem)
+               ->solve(attemptTermination(termination, count - i, iterations));
     stats += last.stats;
     ++attempts[i];
     if (last.solved()) {
@@ -92,6 +199,7 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
     if (attempts[i] >= options.attempts_per_segment) {
       if (i == 0) break;
       attempts[i] = 0;
+      ++returns[i];
       --i;  // re-plan the segment before: another goal for it may let this one through
     }
   }

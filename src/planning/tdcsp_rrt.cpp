@@ -10,6 +10,7 @@
 #include "stratagem/planning/path_check.h"
 #include "stratagem/planning/search_tree.h"
 #include "stratagem/robot/collision.h"
+#include "stratagem/robot/kinematics.h"
 #include "stratagem/temporal/consistency.h"
 
 namespace stratagem::planning {
@@ -22,6 +23,9 @@ using temporal::VarId;
 constexpr Tick kMaxGoalWait = 100000;
 /// Draws of Constraints(q) per step before a step that can move nothing becomes a wait.
 constexpr int kArcDraws = 4;
+/// The probability that a goal configuration is drawn from the goal's regions with inverse
+/// kinematics from a random forward node (else from a uniform configuration).
+constexpr double kGoalNearTreeProbability = 0.5;
 /// Attempts at a first goal configuration before each check of the termination condition.
 constexpr int kGoalAttemptsPerIteration = 4;
 
@@ -39,6 +43,9 @@ struct Side {
   temporal::Ac3Workspace ac3;           ///< propagation scratch
   Restrictions scratch;                 ///< a child's restrictions under construction
 };
+
+/// Which way a step of the side's tree runs in time: a backward tree's parents come later.
+StepTime stepTime(const Side& side) { return side.backward ? StepTime::kFromQ : StepTime::kIntoQ; }
 
 /// How one extension step ended.
 enum class Step { kAdvanced, kReached, kWaited, kBlocked };
@@ -87,6 +94,9 @@ class Search {
                    double fraction);
   /// Projects q_new_ onto the active set; whether it converged within the step limits.
   bool projectStep();
+  /// Whether the step between q_from_ and q_new_ keeps the motion constraints of the active
+  /// arcs.
+  bool stepKeepsActiveMotion(const Side& side);
   bool addChild(Side& side, std::size_t parent, Tick tick, std::size_t& added);
   /// The path now reaches `tick`, so its far end cannot come earlier: cuts the end variable's
   /// restriction below it and propagates. Returns false when nothing is left.
@@ -98,6 +108,8 @@ class Search {
   /// forwardGoalTest on every forward node from `first` on (those an extension added).
   std::optional<Plan> forwardGoalTests(std::size_t first);
   std::optional<Plan> joinedGoalTest(std::size_t forward_node, std::size_t backward_node);
+  /// CONNECT of the forward tree to the newest goal root, then the goal tests.
+  std::optional<Plan> connectToGoalRoot();
   std::optional<Plan> provePath(std::vector<Eigen::VectorXd> configurations,
                                 const std::vector<std::uint8_t>& flags);
   // Loops.
@@ -256,7 +268,14 @@ std::optional<Plan> Search::addStartRoot() {
 bool Search::addGoalRoot() {
   ++stats_.goal_samples;
   Eigen::VectorXd q = problem_.start();
-  constraints::uniformConfiguration(robot_, movable_mask_, q, rng_);
+  if (variant_.constraint_aware && !problem_.goalSet().empty() &&
+      rng_.bernoulli(kGoalNearTreeProbability)) {
+    // Inverse kinematics from a forward node: a goal configuration likely near it, one the
+    // forward tree can reach soon (what a short last arc needs).
+    q = forward_.tree.q(rng_.index(forward_.tree.size()));
+  } else {
+    constraints::uniformConfiguration(robot_, movable_mask_, q, rng_);
+  }
   if (!problem_.goalSet().empty()) {
     ++stats_.projections;
     const auto sample =
@@ -371,7 +390,7 @@ bool Search::stepTowards(std::size_t from, const Side& side, const Eigen::Vector
 }
 
 bool Search::addChild(Side& side, std::size_t parent, Tick tick, std::size_t& added) {
-  evaluateArcFlags(problem_, q_new_, &q_from_, flags_, flag_workspace_);
+  evaluateArcFlags(problem_, q_new_, &q_from_, flags_, flag_workspace_, stepTime(side));
   ++stats_.collision_checks;
   if (robot::inCollision(problem_.collision(), collision_data_, flag_workspace_.data)) return false;
   // Inside the step too: one step moves the geometry by up to a few centimetres.
@@ -446,10 +465,12 @@ Step Search::step(Side& side, std::size_t from, const Eigen::VectorXd& target, s
   const bool wait = active_mask_->indices().empty();
   bool within_step = false;
   bool projected = false;
-  // A projection may add to the step more than the step limits allow: try shorter steps.
+  // A projection may add to the step more than the step limits allow, and a step may be too
+  // fast for a velocity constraint: try shorter steps.
   for (double fraction = 1; !projected && fraction > 0.1; fraction /= 2) {
     within_step = stepTowards(from, side, target, fraction) && fraction == 1;
-    projected = wait || !variant_.constraint_aware || !active_projectable_ || projectStep();
+    projected = wait || !variant_.constraint_aware ||
+                ((!active_projectable_ || projectStep()) && stepKeepsActiveMotion(side));
   }
   if (!projected) return Step::kBlocked;
   if (!wait && side.tree.distance(q_new_, target) >= side.tree.distance(q_from_, target) - 1e-12) {
@@ -459,6 +480,23 @@ Step Search::step(Side& side, std::size_t from, const Eigen::VectorXd& target, s
   if (wait) return Step::kWaited;
   const bool reached = within_step && (q_new_ - target).cwiseAbs().maxCoeff() < 1e-12;
   return reached ? Step::kReached : Step::kAdvanced;
+}
+
+bool Search::stepKeepsActiveMotion(const Side& side) {
+  bool kinematics_ready = false;
+  for (std::size_t m : active_) {
+    const ArcModel& arc = problem_.arc(m);
+    if (!arc.measures_motion) continue;
+    if (!kinematics_ready) {
+      robot::forwardKinematics(robot_, flag_workspace_.data, q_new_);
+      kinematics_ready = true;
+    }
+    if (!stepKeepsMotion(problem_, m, q_new_, q_from_, stepTime(side), flag_workspace_,
+                         arc.max_duration == 0)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 bool Search::projectStep() {
@@ -540,16 +578,20 @@ std::optional<Plan> Search::forwardGoalTest(std::size_t node) {
 std::optional<Plan> Search::joinedGoalTest(std::size_t forward_node, std::size_t backward_node) {
   std::vector<Eigen::VectorXd> configurations;
   std::vector<std::uint8_t> flags;
-  auto append = [&](const Eigen::Ref<const Eigen::VectorXd>& q, std::span<const std::uint8_t> f) {
-    const std::size_t row = flags.size();
+  for (std::size_t n : forward_.tree.pathTo(forward_node)) {
+    configurations.emplace_back(forward_.tree.q(n));
+    const auto f = forward_.tree.flags(n);
     flags.insert(flags.end(), f.begin(), f.end());
-    if (!configurations.empty()) {
-      setStepFlags(problem_, configurations.back(), q, {flags.data() + row, f.size()});
-    }
+  }
+  // After the junction the flags are evaluated again in forward time: a backward node's own
+  // flags judged the step to its parent, which comes after it here.
+  auto append = [&](const Eigen::Ref<const Eigen::VectorXd>& q) {
+    const std::size_t row = flags.size();
+    flags.resize(row + problem_.arcCount());
     configurations.emplace_back(q);
+    evaluateArcFlags(problem_, configurations.back(), &configurations[configurations.size() - 2],
+                     {flags.data() + row, problem_.arcCount()}, flag_workspace_);
   };
-  for (std::size_t n : forward_.tree.pathTo(forward_node))
-    append(forward_.tree.q(n), forward_.tree.flags(n));
   // Wait at the junction as long as both trees' restrictions demand.
   const Tick joined = forward_.tree.tick(forward_node) + backward_.tree.tick(backward_node);
   const auto& rf = forward_.tree.restrictions(forward_node);
@@ -560,12 +602,10 @@ std::optional<Plan> Search::joinedGoalTest(std::size_t forward_node, std::size_t
   const Tick wait =
       std::max<Tick>({0, target_ticks.front().lo - joined, start_ticks.front().lo - joined});
   if (wait > kMaxGoalWait) return std::nullopt;
-  for (Tick w = 0; w < wait; ++w)
-    append(forward_.tree.q(forward_node), forward_.tree.flags(forward_node));
+  for (Tick w = 0; w < wait; ++w) append(forward_.tree.q(forward_node));
   for (auto n = backward_.tree.parent(backward_node); n != SearchTree::kNoParent;
        n = backward_.tree.parent(static_cast<std::size_t>(n))) {
-    const auto node = static_cast<std::size_t>(n);
-    append(backward_.tree.q(node), backward_.tree.flags(node));
+    append(backward_.tree.q(static_cast<std::size_t>(n)));
   }
   return provePath(std::move(configurations), flags);
 }
@@ -585,6 +625,17 @@ std::optional<Plan> Search::forwardGoalTests(std::size_t first) {
   return std::nullopt;
 }
 
+std::optional<Plan> Search::connectToGoalRoot() {
+  const std::size_t root = backward_.tree.size() - 1;
+  junction_ = backward_.tree.q(root);
+  const std::size_t forward_before = forward_.tree.size();
+  std::size_t last = 0;
+  if (extend(forward_, forward_.tree.nearest(junction_), junction_, last) == Step::kReached) {
+    if (auto plan = joinedGoalTest(last, root)) return plan;
+  }
+  return forwardGoalTests(forward_before);
+}
+
 Plan Search::runBidirectional() {
   Side* a = &forward_;
   Side* b = &backward_;
@@ -593,9 +644,11 @@ Plan Search::runBidirectional() {
     ++stats_.iterations;
     const int attempts = backward_.tree.size() == 0 ? kGoalAttemptsPerIteration : 1;
     for (int i = 0; i < attempts; ++i) {
-      if (backward_.tree.size() == 0 ||
-          rng_.bernoulli(problem_.parameters().goal_sample_probability)) {
-        addGoalRoot();
+      const bool sample = backward_.tree.size() == 0 ||
+                          rng_.bernoulli(problem_.parameters().goal_sample_probability);
+      // A new goal configuration is tried at once (TDCSP-RRT): it may lie near the forward tree.
+      if (sample && addGoalRoot() && variant_.constraint_aware) {
+        if (auto plan = connectToGoalRoot()) return std::move(*plan);
       }
     }
     if (backward_.tree.size() == 0) continue;

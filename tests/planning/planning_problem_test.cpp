@@ -4,6 +4,7 @@
 
 #include "planning_support.h"
 #include "stratagem/core/error.h"
+#include "stratagem/robot/kinematics.h"
 
 namespace stratagem::planning {
 namespace {
@@ -76,6 +77,47 @@ TEST(PlanningProblemTest, FlagsMarkViolatedStatesAndHeldStillSteps) {
   evaluateArcFlags(problem, moved, &data.start, flags, workspace);
   EXPECT_TRUE(flags[0] & kArcStepViolated);
   EXPECT_FALSE(flags[0] & kArcStateViolated);
+}
+
+TEST(PlanningProblemTest, AVelocityBoundMustHoldAlongTheWholeStep) {
+  const PlanningData data("tests/data/planning/post_velocity.yaml");
+  // One joint turns: the Bottle moves on a circle, faster along it than the chord says.
+  Eigen::VectorXd turned = data.start;
+  turned[(*data.robot.findGroup("H1"))[0]] += 0.2;
+  const double tick = PlannerParameters{}.tick_seconds;
+  const auto speed = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to, double dt) {
+    const PlanningProblem problem(data.robot, data.scene, data.expanded, data.start, {});
+    const auto& velocity = problem.arc(0).constraints.front();
+    robot::RobotData kinematics(data.robot);
+    robot::forwardKinematics(data.robot, kinematics, to);
+    constraints::ConstraintWorkspace workspace(data.robot);
+    Eigen::VectorXd value(velocity.dimension());
+    Eigen::VectorXd error(velocity.errorDimension());
+    velocity.evaluate(data.robot, kinematics, {&from, dt, {}}, workspace, value, error);
+    return value.norm();
+  };
+  const double chord = speed(data.start, turned, tick);
+  const double along = speed(turned - 1e-5 * (turned - data.start), turned, 1e-5 * tick);
+  ASSERT_GT(along, 1.001 * chord);
+  const auto flagsWithBound = [&](double bound, StepTime time) {
+    strategy::StrategyGraph bounded = data.expanded;
+    bounded.arcs[0].constraints.at(0).region.radius = {0, bound};
+    const PlanningProblem problem(data.robot, data.scene, bounded, data.start, {});
+    FlagWorkspace workspace(problem);
+    std::vector<std::uint8_t> flags(problem.arcCount());
+    if (time == StepTime::kIntoQ) {
+      evaluateArcFlags(problem, turned, &data.start, flags, workspace, time);
+    } else {
+      evaluateArcFlags(problem, data.start, &turned, flags, workspace, time);
+    }
+    return flags[0];
+  };
+  // A bound the chord keeps but the motion along the step exceeds is violated, whichever end
+  // of the step the flags are for; a bound above the speed along the step holds.
+  for (const StepTime time : {StepTime::kIntoQ, StepTime::kFromQ}) {
+    EXPECT_TRUE(flagsWithBound(0.5 * (chord + along), time) & kArcStateViolated);
+    EXPECT_FALSE(flagsWithBound(1.001 * along, time) & kArcStateViolated);
+  }
 }
 
 TEST(PlanningProblemTest, RejectsBadParameters) {

@@ -69,6 +69,9 @@ struct ArcModel {
   constraints::ConstraintSet set;  ///< the same constraints as a set (points into `constraints`)
   /// Whether some constraint of the arc can be projected onto (not only checked).
   bool projectable = false;
+  /// Whether some constraint of the arc measures the motion (velocity): it depends on the step
+  /// into a configuration, not only on the configuration.
+  bool measures_motion = false;
   /// Whether the arc has a `moving` list: the joints outside it hold still over the arc.
   bool restricts_motion = false;
   /// The configuration indices that may move on the arc (all when !restricts_motion).
@@ -182,6 +185,8 @@ struct FlagWorkspace {
   Eigen::VectorXd error;                        ///< one constraint's error
   Eigen::VectorXd midpoint;                     ///< the middle of the step into q
   robot::RobotData midpoint_data;               ///< kinematics there
+  robot::RobotData previous_data;               ///< kinematics at the step's other end
+  Eigen::VectorXd near;                         ///< a point just before one on the step
 };
 
 /// Most the middle of a step may miss an arc's constraints (error norm, metres and radians):
@@ -190,14 +195,29 @@ struct FlagWorkspace {
 /// path points (tolerance 1e-4) must not see it.
 inline constexpr double kMidpointTolerance = 5e-5;
 
+/// Which way a step runs in time: from `previous` to q (a forward tree, a path), or from q to
+/// `previous` (a backward tree, whose parents come later).
+enum class StepTime { kIntoQ, kFromQ };
+
 /// Writes into flags[k] (size arcCount()) the ArcFlag bits of every arc at configuration q,
-/// reached from `previous` in one tick (nullptr at a root: no step, velocity zero). A state
-/// counts as violated also when the middle of the step misses the arc's constraints by more
-/// than kMidpointTolerance. Runs forward kinematics at q into workspace.data.
-/// Allocation-free.
+/// joined to `previous` by one tick (nullptr at a root: no step, velocity zero). For an arc of
+/// positive duration a state counts as violated also when the middle of the step misses the
+/// arc's constraints by more than kMidpointTolerance, or when a motion constraint fails
+/// somewhere on the step (see stepKeepsMotion); a [0, 0] arc (a node's constraints) is judged
+/// at q alone. Runs forward kinematics at q into workspace.data. Allocation-free.
 void evaluateArcFlags(const PlanningProblem& problem, const Eigen::VectorXd& q,
                       const Eigen::VectorXd* previous, std::span<std::uint8_t> flags,
-                      FlagWorkspace& workspace);
+                      FlagWorkspace& workspace, StepTime time = StepTime::kIntoQ);
+
+/// Whether the motion constraints (velocity) of arc k hold on the straight step between q and
+/// `previous` run in `time` over one tick: the velocity of the step's interpolation is checked
+/// at its start, middle and end (the velocity over any part of the step lies between those of
+/// its ends as far as it varies linearly, so a denser check of the path agrees), or at q alone
+/// (`at_q_only`: a node's constraints, which hold at an instant). Pre-condition: workspace.data
+/// holds the kinematics at q. Uses the other buffers. Allocation-free.
+bool stepKeepsMotion(const PlanningProblem& problem, std::size_t k, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& previous, StepTime time, FlagWorkspace& workspace,
+                     bool at_q_only = false);
 
 /// Whether a point strictly inside the step from -> to collides: parameters().collision_substeps
 /// evenly spaced points are checked (the ends are the caller's). Uses workspace.midpoint and

@@ -45,9 +45,13 @@ struct StrategyPlanOptions {
 };
 
 /// Plans `expanded` (no sub-strategies) for the robot in the scene from `start`, segment by
-/// segment (decomposeAtCutNodes; each segment's windows shifted to its own start). The plan's
-/// node_ticks cover every node of `expanded`; its stats add up all attempts (segments = number
-/// of segments). Each attempt gets an equal share of the remaining time budget times two.
+/// segment (decomposeAtCutNodes; each segment's windows shifted to its own start; each
+/// segment's target, a cut node, also carries the constraints of the arcs that leave it in the
+/// next segment, since they hold at its time). The plan's node_ticks cover every node of
+/// `expanded`; its stats add up all attempts (segments = number of segments). Every attempt
+/// gets twice an equal share of the remaining time budget; an attempt at a later segment is
+/// also capped at 500 iterations, doubled with every attempt from the same start and with every
+/// return to the segment after the one before it was re-planned (so dead ends are left soon).
 /// Statuses as the planners'; a segment's kTemporallyInconsistent or kUnsupported ends the
 /// search at once, and the message names the segment. Throws InputError / UsageError as
 /// PlanningProblem does.

@@ -21,8 +21,15 @@
 ///   start backward) cut to at least the node's tick.
 /// - RandomConfiguration (fig. 5): a time point that may still come is drawn uniformly; the
 ///   sample is drawn from the regions of its arcs.
+/// - Goal configurations (bidirectional): drawn from the goal's regions, half of them with the
+///   inverse kinematics started at a random forward node (so they tend to lie near the forward
+///   tree, which a short last arc needs), and the forward tree is CONNECTed to each new one at
+///   once.
+/// - A velocity constraint holds along a whole step (checked at its ends and middle); a step
+///   too fast for one is tried shorter, like a step whose projection moves too far.
 /// - GoalTest waits at the goal (or at the trees' junction) as long as the restrictions say the
-///   end cannot come yet, then runs the full check (checkPath).
+///   end cannot come yet, then runs the full check (checkPath); on a joined path the flags after
+///   the junction are evaluated again in forward time.
 
 #include <string_view>
 
