@@ -22,40 +22,20 @@ strategy::StrategyGraph shiftedSegment(strategy::StrategyGraph segment, double s
   return segment;
 }
 
-/// Whether the windows and durations of `graph` imply that t(to) - t(from) lies in `allowed`, in
-/// ticks (a sufficient test: on the convex hull of every window and duration, with no node
-/// before the start).
+/// Whether the windows and durations of `graph` imply that t(to) - t(from) lies in `allowed`
+/// (a sufficient test, on the network's convex relaxation).
 bool impliesDuration(const strategy::StrategyGraph& graph, const std::string& from,
                      const std::string& to, const TimeUnion& allowed, double tick) {
   const strategy::TemporalMapping mapping = strategy::toTemporalNetwork(graph, tick);
-  const temporal::TemporalNetwork& network = mapping.network;
-  std::vector<temporal::DifferenceBound> bounds;
-  const auto hull = [&](temporal::VarId a, temporal::VarId b, const TickUnion& range) {
-    if (range.empty()) return false;
-    if (range.intervals().back().hi < kTickInfinity)
-      bounds.push_back({a, b, range.intervals().back().hi});
-    if (range.intervals().front().lo > -kTickInfinity)
-      bounds.push_back({b, a, -range.intervals().front().lo});
-    return true;
-  };
-  for (temporal::VarId v = 1; v < network.variableCount(); ++v) bounds.push_back({v, 0, 0});
-  for (const auto& window : network.windows()) {
-    if (!hull(temporal::kStartVar, window.var, window.allowed)) return false;
-  }
-  for (const auto& duration : network.durations()) {
-    if (!hull(duration.from, duration.to, duration.allowed)) return false;
-  }
-  temporal::DistanceMatrix distances(network.variableCount());
-  const std::vector<std::uint32_t> tags(bounds.size(), 0);
-  if (!distances.closeAll(bounds, tags)) return false;  // inconsistent: the planner says so
   const auto a = mapping.variableOf(from);
   const auto b = mapping.variableOf(to);
   if (!a || !b) return false;
-  const Tick hi = distances.distance(*a, *b);
-  const Tick lo = -distances.distance(*b, *a);
+  const auto implied = temporal::relaxedDifferenceBounds(mapping.network, *a, *b);
+  if (!implied) return false;  // inconsistent: the planner says so
   const TickUnion ticks = strategy::toTicks(allowed, tick);
-  return std::any_of(ticks.intervals().begin(), ticks.intervals().end(),
-                     [&](const Interval<Tick>& i) { return i.lo <= lo && hi <= i.hi; });
+  return std::any_of(
+      ticks.intervals().begin(), ticks.intervals().end(),
+      [&](const Interval<Tick>& i) { return i.lo <= implied->lo && implied->hi <= i.hi; });
 }
 
 /// `expanded` without the arcs that hold nothing but a duration the rest of the strategy
@@ -74,17 +54,9 @@ strategy::StrategyGraph withoutImpliedDurations(strategy::StrategyGraph graph, d
   return graph;
 }
 
-/// Whether two regions are written the same.
-bool sameRegion(const strategy::Region& a, const strategy::Region& b) {
-  return a.type == b.type && a.frame == b.frame && a.offset.xyz == b.offset.xyz &&
-         a.offset.rpy_deg == b.offset.rpy_deg && a.min == b.min && a.max == b.max &&
-         a.box_in_degrees == b.box_in_degrees && a.radius == b.radius && a.z == b.z &&
-         a.half_angle_deg == b.half_angle_deg;
-}
-
 /// Whether two constraints are written the same (where they are written aside).
 bool sameConstraint(const strategy::DomainConstraint& a, const strategy::DomainConstraint& b) {
-  return a.object == b.object && a.quantity == b.quantity && sameRegion(a.region, b.region);
+  return a.object == b.object && a.quantity == b.quantity && a.region == b.region;
 }
 
 /// The segments with every cut node's constraints, at the end of the segment before it, joined

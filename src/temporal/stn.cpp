@@ -218,4 +218,29 @@ StnResult Stn::solve() const {
   return result;
 }
 
+std::optional<Interval<Tick>> relaxedDifferenceBounds(const TemporalNetwork& network, VarId a,
+                                                      VarId b) {
+  std::vector<DifferenceBound> bounds;
+  // The hull of t_y - t_x in `range` as up to two difference bounds; false when it is empty.
+  const auto addHull = [&bounds](VarId x, VarId y, const TickUnion& range) {
+    if (range.empty()) return false;
+    const Tick hi = range.intervals().back().hi;
+    const Tick lo = range.intervals().front().lo;
+    if (hi < kTickInfinity) bounds.push_back({x, y, hi});
+    if (lo > -kTickInfinity) bounds.push_back({y, x, -lo});
+    return true;
+  };
+  for (VarId v = 1; v < network.variableCount(); ++v) bounds.push_back({v, kStartVar, 0});
+  for (const Window& window : network.windows()) {
+    if (!addHull(kStartVar, window.var, window.allowed)) return std::nullopt;
+  }
+  for (const Duration& duration : network.durations()) {
+    if (!addHull(duration.from, duration.to, duration.allowed)) return std::nullopt;
+  }
+  DistanceMatrix distances(network.variableCount());
+  const std::vector<std::uint32_t> tags(bounds.size(), 0);
+  if (!distances.closeAll(bounds, tags)) return std::nullopt;
+  return Interval<Tick>{-distances.distance(b, a), distances.distance(a, b)};
+}
+
 }  // namespace stratagem::temporal

@@ -34,6 +34,25 @@ TEST(StnTest, NegativeCycleNamesExactlyItsConstraints) {
   EXPECT_EQ(result.cycle, (std::vector<ConstraintId>{window(1), duration(0), duration(1)}));
 }
 
+TEST(StnTest, RelaxationImpliesBoundsOfAChainOnItsEnds) {
+  TemporalNetwork network;
+  const VarId a = network.addVariable("a");
+  const VarId b = network.addVariable("b");
+  const VarId c = network.addVariable("c");
+  network.addDuration(a, b, TickUnion(2, 5));
+  network.addDuration(b, c,
+                      TickUnion({Interval<Tick>{1, 2}, Interval<Tick>{6, 7}}));  // hull [1, 7]
+  network.addWindow(c, TickUnion(0, 10));
+  const auto ac = relaxedDifferenceBounds(network, a, c);
+  ASSERT_TRUE(ac.has_value());
+  EXPECT_EQ(*ac, (Interval<Tick>{3, 10}));  // 2 + 1 up to t_c <= 10 with t_a >= 0
+  const auto ca = relaxedDifferenceBounds(network, c, a);
+  ASSERT_TRUE(ca.has_value());
+  EXPECT_EQ(*ca, (Interval<Tick>{-10, -3}));
+  network.addDuration(a, c, TickUnion(20, 30));  // beyond what the window leaves
+  EXPECT_FALSE(relaxedDifferenceBounds(network, a, c).has_value());
+}
+
 TEST(StnTest, NegativeSelfLoopIsItsOwnCycle) {
   Stn stn(2);
   stn.addRange(0, 1, 0, 4, window(0));

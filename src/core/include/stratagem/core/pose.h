@@ -41,6 +41,8 @@ struct Pose {
   static Pose fromIsometry(const Eigen::Isometry3d& transform);
   /// Whether this is the identity pose.
   bool isIdentity() const { return xyz.isZero() && rpy_deg.isZero(); }
+  /// Whether both poses are written the same (exact comparison).
+  bool operator==(const Pose&) const = default;
 };
 
 }  // namespace stratagem

@@ -58,6 +58,8 @@ struct Region {
   Interval<double> z{-infinityOf<double>(), infinityOf<double>()};
   /// Cone: [a_min, a_max], degrees from the +z axis, within [0, 180].
   Interval<double> half_angle_deg{0.0, 180.0};
+  /// Whether both regions are written the same, field by field (exact comparison).
+  bool operator==(const Region&) const = default;
 };
 
 /// A domain constraint (o, R) of the paper: `object`'s `quantity` must lie in `region`.

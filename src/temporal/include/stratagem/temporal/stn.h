@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -134,5 +135,12 @@ class Stn {
   std::vector<DifferenceBound> bounds_;
   std::vector<ConstraintId> ids_;
 };
+
+/// The bounds on t_b - t_a that the convex relaxation of `network` implies: every window and
+/// duration replaced by the hull of its intervals, every variable at or after the start. The
+/// network's own values of t_b - t_a lie within them (a sufficient test of implication).
+/// nullopt when a window or duration allows nothing or the relaxation is inconsistent.
+std::optional<Interval<Tick>> relaxedDifferenceBounds(const TemporalNetwork& network, VarId a,
+                                                      VarId b);
 
 }  // namespace stratagem::temporal
