@@ -1,8 +1,10 @@
 # The command-line face: thin, no logic of its own (DESIGN.md).
-add_executable(stratagem main.cpp consistent_command.cpp dot_command.cpp robot_command.cpp
-                         check_command.cpp plan_command.cpp bench_command.cpp
-                         cli_output.cpp)
-target_link_libraries(stratagem PRIVATE stratagem::strategy stratagem::temporal stratagem::robot stratagem::validation stratagem::planning stratagem::experiments CLI11::CLI11
+# Every *.cpp of this folder: a command is one file (commands.h, CommandRegistration).
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(stratagem ${cli_sources})
+target_link_libraries(stratagem PRIVATE stratagem::strategy stratagem::temporal stratagem::robot
+                                        stratagem::validation stratagem::planning
+                                        stratagem::experiments stratagem::learning CLI11::CLI11
                                         nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(stratagem PRIVATE STRATAGEM_VERSION="${PROJECT_VERSION}"
                                               STRATAGEM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -96,7 +96,7 @@ int runBench(const BenchCommandOptions& options) {
 
   const std::string machine = experiments::machineDescription();
   const std::string baseline =
-      runner.baseline_runs > 0 ? fmt::format(" ({} for birrt)", runner.baseline_runs) : "";
+      runner.baseline_runs > 0 ? fmt::format(" ({} for the baselines)", runner.baseline_runs) : "";
   std::cout << fmt::format("{} runs per row{}, budget {} s, {} thread(s), {} in all; {}\n\n",
                            runner.runs, baseline, runner.budget_s, runner.threads,
                            clockText(result.wall_s), machine);

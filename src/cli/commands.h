@@ -3,11 +3,16 @@
 /// 0 success, 1 a negative answer (inconsistent, no plan), 2 bad input.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "stratagem/planning/planning_problem.h"
+
+namespace CLI {
+class App;
+}
 
 namespace stratagem::cli {
 
@@ -104,4 +109,29 @@ struct BenchCommandOptions {
 /// `stratagem bench`: runs the suite and prints Table II beside the paper's figures (exit 1
 /// when the validator refused a solution).
 int runBench(const BenchCommandOptions& options);
+
+/// The planner's tuning options (tick, step, projection, seed, ...), shared by the commands that
+/// plan: declares them on `cmd`, writing into `parameters`.
+void addPlannerParameters(CLI::App* cmd, planning::PlannerParameters& parameters);
+
+/// A subcommand declared in its own file: the command and how to run it once it is parsed.
+struct RegisteredCommand {
+  CLI::App* command = nullptr;  ///< as CLI::App::add_subcommand returned it
+  std::function<int()> run;     ///< runs the command with the parsed options (an exit code)
+};
+
+/// Declares a command on the application: adds the subcommand and its options (owned by the
+/// returned `run`).
+using CommandAdder = RegisteredCommand (*)(CLI::App& app);
+
+/// Registers a command at static initialisation, so that a new command is one new file:
+/// `const CommandRegistration kLearn{30, addLearn};`. `order` places it in `stratagem --help`
+/// after the built-in commands, lower first.
+struct CommandRegistration {
+  CommandRegistration(int order, CommandAdder add);
+};
+
+/// The registered commands, by increasing order.
+std::vector<std::pair<int, CommandAdder>> registeredCommands();
+
 }  // namespace stratagem::cli

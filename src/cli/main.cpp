@@ -1,7 +1,9 @@
 // The `stratagem` executable: argument parsing only; the work is in the *_command.cpp files.
-// CLI11 is included in this translation unit alone (it is slow to compile).
+// The built-in commands are declared here; later ones declare themselves in their own file
+// (CommandRegistration) and are added after them.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 #include "cli_output.h"
@@ -108,8 +110,6 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& options) {
   return cmd;
 }
 
-void addPlannerParameters(CLI::App* cmd, stratagem::planning::PlannerParameters& p);
-
 CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
   auto* cmd = app.add_subcommand("plan", "Plan a strategy on a robot in a scene (TDCSP-RRT)");
   cmd->footer(
@@ -147,8 +147,17 @@ CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
   return cmd;
 }
 
-/// The planner's tuning options, shared by `plan` and `bench`.
-void addPlannerParameters(CLI::App* cmd, stratagem::planning::PlannerParameters& p) {
+/// The commands that registered themselves (a function-local static: it exists before the
+/// first registration runs, whatever the order of static initialisation).
+std::vector<std::pair<int, CommandAdder>>& registry() {
+  static std::vector<std::pair<int, CommandAdder>> commands;
+  return commands;
+}
+
+}  // namespace
+
+void stratagem::cli::addPlannerParameters(CLI::App* cmd,
+                                          stratagem::planning::PlannerParameters& p) {
   cmd->add_option("--tick", p.tick_seconds, "Planner time step, seconds")->capture_default_str();
   cmd->add_option("--velocity-scale", p.velocity_scale,
                   "Fraction of the URDF velocity limits one tick may use, (0, 1]")
@@ -170,6 +179,19 @@ void addPlannerParameters(CLI::App* cmd, stratagem::planning::PlannerParameters&
   cmd->add_option("--projector", p.projector, "newton (damped Gauss-Newton) | rgd (the paper's)")
       ->capture_default_str();
 }
+
+stratagem::cli::CommandRegistration::CommandRegistration(int order, CommandAdder add) {
+  registry().emplace_back(order, add);
+}
+
+std::vector<std::pair<int, stratagem::cli::CommandAdder>> stratagem::cli::registeredCommands() {
+  auto commands = registry();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return commands;
+}
+
+namespace {
 
 CLI::App* addBench(CLI::App& app, BenchCommandOptions& options) {
   auto* cmd = app.add_subcommand(
@@ -194,9 +216,10 @@ CLI::App* addBench(CLI::App& app, BenchCommandOptions& options) {
       ->delimiter(',');
   cmd->add_option("--runs", options.runs, "Runs (seeds 1..N) per experiment and planner")
       ->capture_default_str();
-  cmd->add_option("--baseline-runs", options.baseline_runs,
-                  "Runs of the plain baseline (birrt) rows, which mostly last the whole budget "
-                  "(0: --runs)")
+  cmd->add_option(
+         "--baseline-runs", options.baseline_runs,
+         "Runs of the baselines' rows (birrt, ompl-projected), which often last the whole budget "
+         "(0: --runs)")
       ->capture_default_str();
   cmd->add_option("--budget", options.budget_s, "Time budget of each run, seconds")
       ->capture_default_str();
@@ -233,6 +256,8 @@ int main(int argc, char** argv) {
   BenchCommandOptions bench;
   bench.suite = STRATAGEM_DATA_DIR "/experiments.yaml";
   const CLI::App* bench_cmd = addBench(app, bench);
+  std::vector<RegisteredCommand> registered;
+  for (const auto& [order, add] : registeredCommands()) registered.push_back(add(app));
 
   try {
     app.parse(argc, argv);
@@ -247,5 +272,8 @@ int main(int argc, char** argv) {
   if (check_cmd->parsed()) return guarded([&] { return runCheck(check); });
   if (plan_cmd->parsed()) return guarded([&] { return runPlan(plan); });
   if (bench_cmd->parsed()) return guarded([&] { return runBench(bench); });
+  for (const RegisteredCommand& command : registered) {
+    if (command.command->parsed()) return guarded(command.run);
+  }
   return kExitBadInput;
 }

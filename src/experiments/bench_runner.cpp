@@ -63,7 +63,7 @@ std::vector<Job> jobsOf(const Suite& suite, const BenchOptions& options) {
   std::vector<Job> jobs;
   for (std::size_t e = 0; e < suite.experiments.size(); ++e) {
     for (const std::string& planner : suite.experiments[e].planners) {
-      const int runs = planner == kBaselinePlanner && options.baseline_runs > 0
+      const int runs = isBaselinePlanner(planner) && options.baseline_runs > 0
                            ? options.baseline_runs
                            : options.runs;
       for (int seed = 1; seed <= runs; ++seed) {
@@ -119,6 +119,10 @@ void checkOptions(const BenchOptions& options) {
 }
 
 }  // namespace
+
+bool isBaselinePlanner(std::string_view planner) {
+  return planner == "birrt" || planner == "ompl-projected";
+}
 
 BenchResult runBench(const Suite& suite, const BenchOptions& options) {
   checkOptions(options);

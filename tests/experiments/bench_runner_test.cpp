@@ -87,16 +87,18 @@ TEST(BenchRunnerTest, BaselineRowsMayHaveTheirOwnRunCount) {
   const Suite suite =
       loadSuite(dir.write("suite.yaml", "experiments:\n  - id: S\n    strategy: " + kPlanning +
                                             "sequential.yaml\n"
-                                            "    planners: [tdcsp-rrt, birrt]\n"));
+                                            "    planners: [tdcsp-rrt, birrt, ompl-projected]\n"));
   BenchOptions options;
   options.runs = 2;
   options.baseline_runs = 1;
   options.budget_s = 1;
   const BenchResult result = runBench(suite, options);
-  ASSERT_EQ(result.rows.size(), 2u);
+  ASSERT_EQ(result.rows.size(), 3u);
   EXPECT_EQ(result.rows[0].runs, 2);
   EXPECT_EQ(result.rows[1].planner, "birrt");
   EXPECT_EQ(result.rows[1].runs, 1);
+  EXPECT_EQ(result.rows[2].planner, "ompl-projected");
+  EXPECT_EQ(result.rows[2].runs, 1);
 }
 
 TEST(BenchRunnerTest, SummaryCountsFailuresOfEachKind) {

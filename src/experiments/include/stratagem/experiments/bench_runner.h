@@ -60,13 +60,15 @@ struct BenchProgress {
   double elapsed_s = 0;  ///< wall time since the benchmark began
 };
 
-/// The plain baseline's planner name (its runs mostly end at the budget).
-inline constexpr std::string_view kBaselinePlanner = "birrt";
+/// Whether `planner` is a peer's baseline (the plain BiRRT or OMPL's projected RRTConnect),
+/// not one of ours: its rows may have their own run count, as their runs mostly end at the
+/// budget.
+bool isBaselinePlanner(std::string_view planner);
 
 /// How a suite is run.
 struct BenchOptions {
   int runs = 10;  ///< seeds 1..runs per experiment and planner (>= 1)
-  /// Seeds 1..baseline_runs for the plain baseline's rows instead (0: runs).
+  /// Seeds 1..baseline_runs for the baselines' rows instead (isBaselinePlanner; 0: runs).
   int baseline_runs = 0;
   double budget_s = 20;                    ///< time budget of each run, seconds (> 0)
   int threads = 1;                         ///< runs made at once, one per thread (>= 1)
