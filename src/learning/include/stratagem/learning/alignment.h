@@ -20,13 +20,14 @@
 ///    pose entity that moves, the share of its path length and of its rotation angle that lies
 ///    in the segment; for each hand G<n> whose mean joint value changes, the segment's change
 ///    of it divided by its range; for each force sensor whose magnitude changes, likewise
-///    (rates below the segmenter's still thresholds count as no motion, so noise does not
-///    add up). The consensus descriptor of segment i is the per-component median over the
-///    demonstrations. Each demonstration is then placed again maximising its evidence plus the
-///    agreement of its segments with the consensus, -|d - c|^2 / (2 sigma^2) per segment, and
-///    the consensus recomputed, until nothing changes (at most max_refinements rounds). A
-///    spurious or a missed peak in one demonstration thereby does not shift its later nodes:
-///    the placement whose segments look like everyone else's wins.
+///    (a path is counted in steps of at least a tenth of AlignmentOptions::still_path_metres
+///    from the last counted point, a rotation likewise, so that noise does not add up). The
+///    consensus descriptor of segment i is the per-component median over the demonstrations. Each
+///    demonstration is then placed again maximising its evidence plus the agreement of its segments
+///    with the consensus, -|d - c|^2 / (2 sigma^2) per segment, and the consensus recomputed, until
+///    nothing changes (at most max_refinements rounds). A spurious or a missed peak in one
+///    demonstration thereby does not shift its later nodes: the placement whose segments look like
+///    everyone else's wins.
 /// A single demonstration without AlignmentOptions::nodes is plain detection (its keyframes
 /// are detectKeyframes'); with `nodes`, steps 3 and 4 as above.
 
@@ -47,7 +48,7 @@ struct AlignmentOptions {
   /// Threshold of the plain detections and the minimum separation of all nodes.
   KeyframeDetectionOptions detection;
   std::optional<int> nodes;             ///< K (>= 2) for every demonstration; consensus if unset
-  double descriptor_sigma = 0.15;       ///< sigma of the segment agreement term, > 0
+  double descriptor_sigma = 0.05;       ///< sigma of the segment agreement term, > 0
   int max_refinements = 5;              ///< rounds of step 4, >= 0 (0: evidence alone)
   double still_path_metres = 0.02;      ///< an entity whose whole path is shorter does not move
   double still_rotation_radians = 0.1;  ///< likewise for its total rotation angle
