@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <sstream>
 
 #include "stratagem/core/error.h"
@@ -277,13 +278,16 @@ std::vector<double> detectKeyframes(const SegmenterModel& model, const Demonstra
   return keyframes;
 }
 
-KeyframeScore scoreKeyframes(const std::vector<double>& detected, const std::vector<double>& truth,
-                             double margin_seconds) {
-  std::vector<double> sorted = detected;
-  std::sort(sorted.begin(), sorted.end());
+std::vector<KeyframePair> pairKeyframes(const std::vector<double>& detected,
+                                        const std::vector<double>& truth, double margin_seconds) {
+  std::vector<std::size_t> order(detected.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return detected[a] < detected[b]; });
   std::vector<bool> paired(truth.size(), false);
-  KeyframeScore score;
-  for (const double t : sorted) {
+  std::vector<KeyframePair> pairs;
+  for (const std::size_t d : order) {
+    const double t = detected[d];
     std::size_t best = truth.size();
     for (std::size_t k = 0; k < truth.size(); ++k)
       if (!paired[k] && std::abs(truth[k] - t) <= margin_seconds &&
@@ -291,8 +295,15 @@ KeyframeScore scoreKeyframes(const std::vector<double>& detected, const std::vec
         best = k;
     if (best == truth.size()) continue;
     paired[best] = true;
-    ++score.matched;
+    pairs.push_back({d, best});
   }
+  return pairs;
+}
+
+KeyframeScore scoreKeyframes(const std::vector<double>& detected, const std::vector<double>& truth,
+                             double margin_seconds) {
+  KeyframeScore score;
+  score.matched = static_cast<int>(pairKeyframes(detected, truth, margin_seconds).size());
   score.precision = detected.empty() ? 1.0 : score.matched / static_cast<double>(detected.size());
   score.recall = truth.empty() ? 1.0 : score.matched / static_cast<double>(truth.size());
   const double sum = score.precision + score.recall;

@@ -24,6 +24,7 @@
 /// have one number per name. Every key is required; unknown keys are an error.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -82,8 +83,18 @@ std::vector<double> nodeProbabilities(const SegmenterModel& model, const Demonst
 std::vector<double> detectKeyframes(const SegmenterModel& model, const Demonstration& demo,
                                     const KeyframeDetectionOptions& options = {});
 
+/// A detected keyframe paired with a true one.
+struct KeyframePair {
+  std::size_t detected = 0;  ///< index into the detections
+  std::size_t truth = 0;     ///< index into the true keyframes
+};
+
 /// Pairs each detection, in time order, with the nearest unpaired true keyframe within
-/// `margin_seconds` and scores the pairing.
+/// `margin_seconds`; the pairs in the detections' time order.
+std::vector<KeyframePair> pairKeyframes(const std::vector<double>& detected,
+                                        const std::vector<double>& truth, double margin_seconds);
+
+/// Scores the pairing of pairKeyframes.
 KeyframeScore scoreKeyframes(const std::vector<double>& detected, const std::vector<double>& truth,
                              double margin_seconds);
 

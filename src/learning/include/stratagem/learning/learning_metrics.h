@@ -1,0 +1,78 @@
+#pragma once
+/// @file How well learning recovered a known truth: keyframe F1 and timing, the overlap of a
+/// learned and a true region of one constrained object, and the share of a held-back
+/// demonstration that the learned constraints hold.
+///
+/// Region overlap is a Monte Carlo estimate. Both regions are expressed in one frame: their own
+/// when they name the same frame, else the world, their frames resolved in a demonstration's
+/// scene at a given time (framePose of constrained_values.h). Seeded samples are drawn uniformly in
+/// a domain that bounds both regions, and each is tested with the constraints module's regions
+/// (makeRegion, after the frame change of frame_change.h), so inside means what it means to the
+/// planner and the validator. The domain depends on the quantity:
+/// - position, and the vector quantities unless both regions are cones: the axis-aligned box
+///   around both regions' bounding boxes (an unbounded side is cut at
+///   OverlapOptions::unbounded_extent in the region's own frame);
+/// - axis_x/y/z (unit vectors), and velocity, force and torque when both regions are cones on
+///   their direction: the unit sphere;
+/// - orientation: the rpy box around both angle boxes when both region frames coincide, else
+///   rotations uniform over SO(3);
+/// - joints: the box around both joint boxes.
+/// IoU = samples in both / samples in either (0 when no sample is in either). The volume
+/// ratio is learned volume / true volume as the regions measure them (Region::volume, an
+/// unbounded region cut as above).
+
+#include <cstdint>
+#include <vector>
+
+#include "stratagem/learning/demonstration.h"
+#include "stratagem/learning/segmenter.h"
+#include "stratagem/strategy/strategy_graph.h"
+
+namespace stratagem::learning {
+
+/// Detected keyframes against the true ones: the one-to-one score and the timing of the pairs.
+struct KeyframeAccuracy {
+  KeyframeScore score;  ///< F1, precision, recall within the margin
+  /// Mean |detected - true| of the matched pairs, seconds; 0 when nothing matched.
+  double mean_timing_error_seconds = 0.0;
+};
+
+/// Scores `detected` against `truth` with pairKeyframes within `margin_seconds`.
+KeyframeAccuracy keyframeAccuracy(const std::vector<double>& detected,
+                                  const std::vector<double>& truth, double margin_seconds);
+
+/// How regionOverlap samples.
+struct OverlapOptions {
+  int samples = 40000;     ///< Monte Carlo samples, > 0
+  std::uint64_t seed = 1;  ///< the same seed gives the same estimate
+  /// Where an unbounded region is cut, in its own frame: |component| <= this, in the
+  /// quantity's units (metres for positions); > 0.
+  double unbounded_extent = 2.0;
+};
+
+/// The overlap of a learned and a true region of the same constrained object and quantity.
+struct RegionOverlap {
+  double iou = 0.0;             ///< Monte Carlo intersection over union, in [0, 1]
+  double volume_ratio = 0.0;    ///< learned volume / true volume (inf when the true one is 0)
+  double learned_volume = 0.0;  ///< the learned region's volume
+  double true_volume = 0.0;     ///< the true region's volume
+  int samples_in_either = 0;    ///< samples inside at least one region (the IoU's support)
+};
+
+/// The overlap of `learned` and `truth`, both in one frame (their common frame when they name
+/// the same one). Throws UsageError when they measure different objects or quantities, when
+/// their frames differ (use the overload with a demonstration), and for options out of range;
+/// throws as makeRegion does (UsageError) for regions that do not fit the quantity.
+RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
+                            const strategy::DomainConstraint& truth,
+                            const OverlapOptions& options = {});
+
+/// The overlap of `learned` and `truth`, compared in the world of `demo` at its sample nearest
+/// `time` when their frames differ (framePose of constrained_values.h), as the overload above
+/// otherwise. Throws InputError as framePose does for a frame that `demo` does not have,
+/// UsageError for a demonstration without samples, and as the overload above.
+RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
+                            const strategy::DomainConstraint& truth, const Demonstration& demo,
+                            double time, const OverlapOptions& options = {});
+
+}  // namespace stratagem::learning

@@ -1,0 +1,335 @@
+#include "stratagem/learning/learning_metrics.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "stratagem/constraints/frame_change.h"
+#include "stratagem/constraints/region.h"
+#include "stratagem/constraints/region_spec.h"
+#include "stratagem/core/error.h"
+#include "stratagem/core/pose.h"
+#include "stratagem/core/rng.h"
+#include "stratagem/learning/constrained_values.h"
+
+namespace stratagem::learning {
+namespace {
+
+using strategy::RegionType;
+
+constraints::RegionShape shapeOf(RegionType type) {
+  switch (type) {
+    case RegionType::kBox:
+      return constraints::RegionShape::kBox;
+    case RegionType::kSphere:
+      return constraints::RegionShape::kSphere;
+    case RegionType::kCylinder:
+      return constraints::RegionShape::kCylinder;
+    case RegionType::kCone:
+      return constraints::RegionShape::kCone;
+  }
+  throw UsageError("unknown region type");
+}
+
+Eigen::VectorXd vectorOf(const std::vector<double>& values, double scale) {
+  return Eigen::Map<const Eigen::VectorXd>(values.data(),
+                                           static_cast<Eigen::Index>(values.size())) *
+         scale;
+}
+
+/// The constraints module's spec of a region as written (degrees to radians).
+constraints::RegionSpec specOf(const strategy::Region& region) {
+  constraints::RegionSpec spec;
+  spec.shape = shapeOf(region.type);
+  const double scale = region.box_in_degrees ? degToRad(1) : 1.0;
+  spec.min = vectorOf(region.min, scale);
+  spec.max = vectorOf(region.max, scale);
+  spec.radius = region.radius;
+  spec.z = region.z;
+  spec.half_angle = {degToRad(region.half_angle_deg.lo), degToRad(region.half_angle_deg.hi)};
+  return spec;
+}
+
+int dimensionOf(const strategy::Region& region, Quantity quantity) {
+  return quantity == Quantity::kJoints ? static_cast<int>(region.min.size()) : 3;
+}
+
+/// A region with its pose in the frame both regions are compared in.
+struct PlacedRegion {
+  constraints::RegionSpec spec;
+  std::shared_ptr<const constraints::Region> region;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();   ///< its frame in the common one
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  ///< its offset in its frame
+  Eigen::Isometry3d pose() const { return frame * offset; }
+};
+
+PlacedRegion placed(const strategy::DomainConstraint& constraint, const Eigen::Isometry3d& frame) {
+  PlacedRegion placed;
+  placed.spec = specOf(constraint.region);
+  placed.region = constraints::makeRegion(placed.spec, constraint.quantity,
+                                          dimensionOf(constraint.region, constraint.quantity));
+  placed.frame = frame;
+  placed.offset = constraint.region.offset.toIsometry();
+  return placed;
+}
+
+double cut(double value, double extent) { return std::clamp(value, -extent, extent); }
+
+/// The axis-aligned bounding box [lo, hi] of a 3-component region in its own frame, every
+/// side cut at `extent`.
+std::array<Eigen::Vector3d, 2> ownBounds(const constraints::RegionSpec& spec, double extent) {
+  const Eigen::Vector3d cube = Eigen::Vector3d::Constant(extent);
+  switch (spec.shape) {
+    case constraints::RegionShape::kBox:
+      return {spec.min.cwiseMax(-cube), spec.max.cwiseMin(cube)};
+    case constraints::RegionShape::kSphere: {
+      const double r = std::min(spec.radius.hi, extent);
+      return {Eigen::Vector3d::Constant(-r), Eigen::Vector3d::Constant(r)};
+    }
+    case constraints::RegionShape::kCylinder: {
+      const double r = std::min(spec.radius.hi, extent);
+      return {Eigen::Vector3d(-r, -r, cut(spec.z.lo, extent)),
+              Eigen::Vector3d(r, r, cut(spec.z.hi, extent))};
+    }
+    case constraints::RegionShape::kCone: {
+      if (spec.half_angle.hi >= kPi / 2)
+        return {Eigen::Vector3d(-extent, -extent, cut(spec.z.lo, extent)),
+                Eigen::Vector3d(extent, extent, cut(spec.z.hi, extent))};
+      const double z_hi = cut(spec.z.hi, extent);
+      const double rho = std::min(std::max(z_hi, 0.0) * std::tan(spec.half_angle.hi), extent);
+      return {Eigen::Vector3d(-rho, -rho, std::clamp(spec.z.lo, 0.0, extent)),
+              Eigen::Vector3d(rho, rho, z_hi)};
+    }
+  }
+  throw UsageError("unknown region shape");
+}
+
+/// Where the Monte Carlo samples are drawn.
+struct SamplingDomain {
+  enum class Kind { kBox, kSphere, kRotations };
+  Kind kind = Kind::kBox;
+  Eigen::VectorXd lo;  ///< kBox: lower corner
+  Eigen::VectorXd hi;  ///< kBox: upper corner
+  /// The samples are the region-frame values of both regions (joints; orientations of two
+  /// regions whose frames coincide), with no frame change.
+  bool direct = false;
+};
+
+/// The bounding box of a 3-component region in the common frame: its own box's corners moved
+/// by its pose (points) or its rotation (vectors).
+std::array<Eigen::Vector3d, 2> commonBounds(const PlacedRegion& region, Quantity quantity,
+                                            double extent) {
+  const auto [lo, hi] = ownBounds(region.spec, extent);
+  const Eigen::Isometry3d pose = region.pose();
+  Eigen::Vector3d common_lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d common_hi = -common_lo;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d own((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(),
+                              (corner & 4) ? hi.z() : lo.z());
+    const Eigen::Vector3d moved =
+        quantity == Quantity::kPosition ? Eigen::Vector3d(pose * own) : pose.linear() * own;
+    common_lo = common_lo.cwiseMin(moved);
+    common_hi = common_hi.cwiseMax(moved);
+  }
+  return {common_lo, common_hi};
+}
+
+SamplingDomain boxAround(const PlacedRegion& a, const PlacedRegion& b, Quantity quantity,
+                         double extent) {
+  const auto box_a = commonBounds(a, quantity, extent);
+  const auto box_b = commonBounds(b, quantity, extent);
+  return {SamplingDomain::Kind::kBox, box_a[0].cwiseMin(box_b[0]), box_a[1].cwiseMax(box_b[1]),
+          false};
+}
+
+/// The box around both boxes of joints (cut at `extent`) or of coinciding orientation regions
+/// (angles are finite; a width of at most a turn).
+SamplingDomain directBoxAround(const PlacedRegion& a, const PlacedRegion& b, double extent,
+                               bool angles) {
+  Eigen::VectorXd lo = a.spec.min.cwiseMin(b.spec.min);
+  Eigen::VectorXd hi = a.spec.max.cwiseMax(b.spec.max);
+  if (angles) {
+    hi = hi.cwiseMin((lo.array() + 2 * kPi).matrix());
+  } else {
+    lo = lo.cwiseMax(-extent);
+    hi = hi.cwiseMin(extent);
+  }
+  return {SamplingDomain::Kind::kBox, std::move(lo), std::move(hi), true};
+}
+
+bool sameRotation(const PlacedRegion& a, const PlacedRegion& b) {
+  return (a.pose().linear() - b.pose().linear()).norm() < 1e-12;
+}
+
+SamplingDomain domainFor(const PlacedRegion& a, const PlacedRegion& b, Quantity quantity,
+                         double extent) {
+  switch (quantity) {
+    case Quantity::kJoints:
+      return directBoxAround(a, b, extent, false);
+    case Quantity::kOrientation:
+      if (sameRotation(a, b)) return directBoxAround(a, b, extent, true);
+      return {SamplingDomain::Kind::kRotations, {}, {}, false};
+    case Quantity::kAxisX:
+    case Quantity::kAxisY:
+    case Quantity::kAxisZ:
+      return {SamplingDomain::Kind::kSphere, {}, {}, false};
+    default:
+      break;
+  }
+  const bool both_cones = a.spec.shape == constraints::RegionShape::kCone &&
+                          b.spec.shape == constraints::RegionShape::kCone;
+  if (isDirection(quantity) && both_cones) return {SamplingDomain::Kind::kSphere, {}, {}, false};
+  return boxAround(a, b, quantity, extent);
+}
+
+Eigen::Vector3d unitNormal(Rng& rng) {
+  Eigen::Vector3d v(rng.normal(), rng.normal(), rng.normal());
+  while (v.squaredNorm() < 1e-24) v = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+  return v.normalized();
+}
+
+Eigen::Matrix3d uniformRotation(Rng& rng) {
+  Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+  while (q.squaredNorm() < 1e-24)
+    q = Eigen::Quaterniond(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+  return q.normalized().toRotationMatrix();
+}
+
+/// Whether a common-frame value (a point or vector) or rotation lies in the region.
+bool holdsVector(const PlacedRegion& region, Quantity quantity, const Eigen::Vector3d& value) {
+  const Eigen::Vector3d in_region =
+      quantity == Quantity::kPosition
+          ? constraints::pointInRegion(region.frame, region.offset, value).value
+          : constraints::vectorInRegion(region.frame, region.offset, value).value;
+  return region.region->contains(in_region);
+}
+
+bool holdsRotation(const PlacedRegion& region, const Eigen::Matrix3d& rotation) {
+  return region.region->contains(
+      constraints::orientationInRegion(region.frame, region.offset, rotation).value);
+}
+
+/// Counts the samples of the domain in `a`, in `b` and in both.
+struct Counts {
+  int either = 0;
+  int both = 0;
+};
+
+void tally(bool in_a, bool in_b, Counts& counts) {
+  counts.either += (in_a || in_b) ? 1 : 0;
+  counts.both += (in_a && in_b) ? 1 : 0;
+}
+
+Counts countSamples(const PlacedRegion& a, const PlacedRegion& b, Quantity quantity,
+                    const SamplingDomain& domain, const OverlapOptions& options) {
+  Rng rng(options.seed);
+  Counts counts;
+  Eigen::VectorXd value(domain.kind == SamplingDomain::Kind::kBox ? domain.lo.size() : 3);
+  for (int s = 0; s < options.samples; ++s) {
+    if (domain.kind == SamplingDomain::Kind::kRotations) {
+      const Eigen::Matrix3d rotation = uniformRotation(rng);
+      tally(holdsRotation(a, rotation), holdsRotation(b, rotation), counts);
+      continue;
+    }
+    if (domain.kind == SamplingDomain::Kind::kSphere) {
+      value = unitNormal(rng);
+    } else {
+      for (Eigen::Index i = 0; i < value.size(); ++i)
+        value[i] = rng.uniform(domain.lo[i], domain.hi[i]);
+    }
+    if (domain.direct) {
+      tally(a.region->contains(value), b.region->contains(value), counts);
+    } else {
+      const Eigen::Vector3d v = value.head<3>();
+      tally(holdsVector(a, quantity, v), holdsVector(b, quantity, v), counts);
+    }
+  }
+  return counts;
+}
+
+double volumeOf(const PlacedRegion& region, double extent) {
+  if (region.region->isBounded()) return region.region->volume();
+  return region.region->volume(
+      constraints::SamplingBounds::cube(region.region->dimension(), extent));
+}
+
+void checkComparable(const strategy::DomainConstraint& learned,
+                     const strategy::DomainConstraint& truth, const OverlapOptions& options) {
+  if (learned.object != truth.object || learned.quantity != truth.quantity)
+    throw UsageError("regionOverlap: '" + learned.object + " " +
+                     std::string(toString(learned.quantity)) + "' and '" + truth.object + " " +
+                     std::string(toString(truth.quantity)) +
+                     "' are not the same constrained object and quantity");
+  if (learned.quantity == Quantity::kJoints && learned.region.min.size() != truth.region.min.size())
+    throw UsageError("regionOverlap: joint boxes of " + std::to_string(learned.region.min.size()) +
+                     " and " + std::to_string(truth.region.min.size()) + " joints");
+  if (options.samples <= 0 || !(options.unbounded_extent > 0) ||
+      !std::isfinite(options.unbounded_extent))
+    throw UsageError("regionOverlap: samples and unbounded_extent must be > 0");
+}
+
+RegionOverlap overlapOf(const PlacedRegion& learned, const PlacedRegion& truth, Quantity quantity,
+                        const OverlapOptions& options) {
+  const SamplingDomain domain = domainFor(learned, truth, quantity, options.unbounded_extent);
+  const Counts counts = countSamples(learned, truth, quantity, domain, options);
+  RegionOverlap overlap;
+  overlap.samples_in_either = counts.either;
+  overlap.iou = counts.either > 0 ? counts.both / static_cast<double>(counts.either) : 0.0;
+  overlap.learned_volume = volumeOf(learned, options.unbounded_extent);
+  overlap.true_volume = volumeOf(truth, options.unbounded_extent);
+  overlap.volume_ratio = overlap.true_volume > 0 ? overlap.learned_volume / overlap.true_volume
+                                                 : std::numeric_limits<double>::infinity();
+  return overlap;
+}
+
+/// The index of the sample of `demo` nearest `time`.
+std::size_t nearestSample(const Demonstration& demo, double time) {
+  const auto after = std::lower_bound(demo.times.begin(), demo.times.end(), time);
+  if (after == demo.times.begin()) return 0;
+  if (after == demo.times.end()) return demo.times.size() - 1;
+  const auto i = static_cast<std::size_t>(after - demo.times.begin());
+  return time - demo.times[i - 1] <= demo.times[i] - time ? i - 1 : i;
+}
+
+}  // namespace
+
+KeyframeAccuracy keyframeAccuracy(const std::vector<double>& detected,
+                                  const std::vector<double>& truth, double margin_seconds) {
+  KeyframeAccuracy accuracy;
+  accuracy.score = scoreKeyframes(detected, truth, margin_seconds);
+  const std::vector<KeyframePair> pairs = pairKeyframes(detected, truth, margin_seconds);
+  double total = 0;
+  for (const KeyframePair& pair : pairs)
+    total += std::abs(detected[pair.detected] - truth[pair.truth]);
+  accuracy.mean_timing_error_seconds =
+      pairs.empty() ? 0.0 : total / static_cast<double>(pairs.size());
+  return accuracy;
+}
+
+RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
+                            const strategy::DomainConstraint& truth,
+                            const OverlapOptions& options) {
+  checkComparable(learned, truth, options);
+  if (learned.region.frame != truth.region.frame)
+    throw UsageError("regionOverlap: the regions stand in frames '" + learned.region.frame +
+                     "' and '" + truth.region.frame + "'; give a demonstration to resolve them");
+  const Eigen::Isometry3d common = Eigen::Isometry3d::Identity();
+  return overlapOf(placed(learned, common), placed(truth, common), truth.quantity, options);
+}
+
+RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
+                            const strategy::DomainConstraint& truth, const Demonstration& demo,
+                            double time, const OverlapOptions& options) {
+  if (learned.region.frame == truth.region.frame) return regionOverlap(learned, truth, options);
+  checkComparable(learned, truth, options);
+  if (demo.times.empty()) throw UsageError("regionOverlap: demonstration without samples");
+  const std::size_t sample = nearestSample(demo, time);
+  return overlapOf(placed(learned, framePose(demo, learned.region.frame, sample)),
+                   placed(truth, framePose(demo, truth.region.frame, sample)), truth.quantity,
+                   options);
+}
+
+}  // namespace stratagem::learning

@@ -1,0 +1,234 @@
+#include "stratagem/learning/learning_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "stratagem/core/error.h"
+#include "stratagem/core/pose.h"
+
+namespace stratagem::learning {
+namespace {
+
+using strategy::DomainConstraint;
+using strategy::RegionType;
+
+DomainConstraint constraint(const std::string& object, Quantity quantity,
+                            const strategy::Region& region) {
+  DomainConstraint c;
+  c.object = object;
+  c.quantity = quantity;
+  c.region = region;
+  return c;
+}
+
+strategy::Region sphere(double radius, const Eigen::Vector3d& centre) {
+  strategy::Region region;
+  region.type = RegionType::kSphere;
+  region.radius = {0.0, radius};
+  region.offset.xyz = centre;
+  return region;
+}
+
+strategy::Region box(std::vector<double> min, std::vector<double> max, bool degrees = false) {
+  strategy::Region region;
+  region.type = RegionType::kBox;
+  region.min = std::move(min);
+  region.max = std::move(max);
+  region.box_in_degrees = degrees;
+  return region;
+}
+
+strategy::Region cone(double half_angle_deg) {
+  strategy::Region region;
+  region.type = RegionType::kCone;
+  region.half_angle_deg = {0.0, half_angle_deg};
+  return region;
+}
+
+strategy::Region cylinder(const std::string& frame, const Pose& offset) {
+  strategy::Region region;
+  region.type = RegionType::kCylinder;
+  region.frame = frame;
+  region.offset = offset;
+  region.radius = {0.0, 0.03};
+  region.z = {0.0, 0.1};
+  return region;
+}
+
+TEST(KeyframeAccuracyTest, ScoresThePairsWithinTheMarginAndTimesThem) {
+  const KeyframeAccuracy accuracy =
+      keyframeAccuracy({0.0, 1.05, 2.3, 5.0}, {0.0, 1.0, 2.0, 3.0, 5.0}, 0.2);
+  EXPECT_EQ(accuracy.score.matched, 3);
+  EXPECT_DOUBLE_EQ(accuracy.score.precision, 0.75);
+  EXPECT_DOUBLE_EQ(accuracy.score.recall, 0.6);
+  EXPECT_NEAR(accuracy.mean_timing_error_seconds, 0.05 / 3, 1e-12);
+}
+
+TEST(KeyframeAccuracyTest, PairsEachTrueKeyframeOnceWithTheFirstNearDetection) {
+  const std::vector<KeyframePair> pairs = pairKeyframes({1.1, 0.95}, {1.0}, 0.2);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0].detected, 1u);  // 0.95 comes first in time
+  const KeyframeAccuracy accuracy = keyframeAccuracy({1.1, 0.95}, {1.0}, 0.2);
+  EXPECT_NEAR(accuracy.mean_timing_error_seconds, 0.05, 1e-12);
+  EXPECT_DOUBLE_EQ(accuracy.score.precision, 0.5);
+  EXPECT_EQ(keyframeAccuracy({}, {1.0}, 0.2).mean_timing_error_seconds, 0.0);
+}
+
+TEST(RegionOverlapTest, ConcentricSpheresOverlapByTheCubeOfTheirRadii) {
+  const Eigen::Vector3d centre(0.5, 0, 1);
+  const RegionOverlap overlap =
+      regionOverlap(constraint("Bottle", Quantity::kPosition, sphere(0.1, centre)),
+                    constraint("Bottle", Quantity::kPosition, sphere(0.2, centre)));
+  EXPECT_NEAR(overlap.iou, 0.125, 0.01);
+  EXPECT_NEAR(overlap.volume_ratio, 0.125, 1e-12);
+  EXPECT_NEAR(overlap.true_volume, 4.0 / 3.0 * kPi * 0.008, 1e-12);
+  EXPECT_GT(overlap.samples_in_either, 10000);
+}
+
+TEST(RegionOverlapTest, BoxesOffsetByHalfTheirWidthOverlapByAThird) {
+  strategy::Region moved = box({0, 0, 0}, {1, 1, 1});
+  moved.offset.xyz = Eigen::Vector3d(0.5, 0, 0);
+  const RegionOverlap overlap =
+      regionOverlap(constraint("H1", Quantity::kPosition, box({0, 0, 0}, {1, 1, 1})),
+                    constraint("H1", Quantity::kPosition, moved));
+  EXPECT_NEAR(overlap.iou, 1.0 / 3.0, 0.01);
+  EXPECT_NEAR(overlap.volume_ratio, 1.0, 1e-12);
+}
+
+TEST(RegionOverlapTest, RotatedBoxesOverlapAsTheGeometrySays) {
+  // A 2 x 1 x 1 box and the same turned 90 degrees about z (1 x 2 x 1): they share a unit
+  // cube, their union is 3.
+  strategy::Region turned = box({-1, -0.5, 0}, {1, 0.5, 1});
+  turned.offset.rpy_deg = Eigen::Vector3d(0, 0, 90);
+  const RegionOverlap overlap =
+      regionOverlap(constraint("H1", Quantity::kPosition, box({-1, -0.5, 0}, {1, 0.5, 1})),
+                    constraint("H1", Quantity::kPosition, turned));
+  EXPECT_NEAR(overlap.iou, 1.0 / 3.0, 0.01);
+}
+
+TEST(RegionOverlapTest, DisjointRegionsDoNotOverlap) {
+  const RegionOverlap overlap =
+      regionOverlap(constraint("H1", Quantity::kPosition, sphere(0.1, Eigen::Vector3d::Zero())),
+                    constraint("H1", Quantity::kPosition, sphere(0.1, Eigen::Vector3d(0.5, 0, 0))));
+  EXPECT_EQ(overlap.iou, 0.0);
+  EXPECT_GT(overlap.samples_in_either, 0);
+}
+
+TEST(RegionOverlapTest, CoaxialDirectionConesOverlapByTheirSolidAngles) {
+  const double expected = (1 - std::cos(degToRad(30))) / (1 - std::cos(degToRad(60)));
+  const RegionOverlap overlap = regionOverlap(constraint("Bottle", Quantity::kAxisZ, cone(30)),
+                                              constraint("Bottle", Quantity::kAxisZ, cone(60)));
+  EXPECT_NEAR(overlap.iou, expected, 0.015);
+  EXPECT_NEAR(overlap.volume_ratio, expected, 1e-9);
+  // Force cones compare directions too: the same figures.
+  const RegionOverlap force = regionOverlap(constraint("F1", Quantity::kForce, cone(30)),
+                                            constraint("F1", Quantity::kForce, cone(60)));
+  EXPECT_NEAR(force.iou, expected, 0.015);
+}
+
+TEST(RegionOverlapTest, JointBoxesOverlapPerJoint) {
+  const RegionOverlap overlap =
+      regionOverlap(constraint("G1", Quantity::kJoints, box({0, 0}, {1, 1})),
+                    constraint("G1", Quantity::kJoints, box({0.5, 0}, {1.5, 1})));
+  EXPECT_NEAR(overlap.iou, 1.0 / 3.0, 0.01);
+  EXPECT_THROW(regionOverlap(constraint("G1", Quantity::kJoints, box({0, 0}, {1, 1})),
+                             constraint("G1", Quantity::kJoints, box({0, 0, 0}, {1, 1, 1}))),
+               UsageError);
+}
+
+TEST(RegionOverlapTest, OrientationBoxesOverlapInTheirFrameOrOverRotations) {
+  const strategy::Region wide = box({-60, -45, 0}, {60, 45, 120}, true);
+  const strategy::Region later = box({-60, -45, 60}, {60, 45, 180}, true);
+  // The same frame: a third of the yaw range is shared.
+  const RegionOverlap same = regionOverlap(constraint("Bottle", Quantity::kOrientation, wide),
+                                           constraint("Bottle", Quantity::kOrientation, later));
+  EXPECT_NEAR(same.iou, 1.0 / 3.0, 0.01);
+  EXPECT_NEAR(same.volume_ratio, 1.0, 1e-12);
+  // The same regions with the second written about a frame turned 60 degrees in yaw: yaw
+  // [0, 120] there is yaw [60, 180] in the first one's frame (rotations sampled uniformly).
+  strategy::Region turned = wide;
+  turned.offset.rpy_deg = Eigen::Vector3d(0, 0, 60);
+  const RegionOverlap rotated = regionOverlap(constraint("Bottle", Quantity::kOrientation, wide),
+                                              constraint("Bottle", Quantity::kOrientation, turned));
+  EXPECT_NEAR(rotated.iou, 1.0 / 3.0, 0.03);
+}
+
+TEST(RegionOverlapTest, TheSameSeedGivesTheSameEstimate) {
+  const auto a = constraint("H1", Quantity::kPosition, sphere(0.1, Eigen::Vector3d::Zero()));
+  const auto b = constraint("H1", Quantity::kPosition, sphere(0.1, Eigen::Vector3d(0.1, 0, 0)));
+  OverlapOptions options;
+  options.samples = 5000;
+  EXPECT_EQ(regionOverlap(a, b, options).iou, regionOverlap(a, b, options).iou);
+  OverlapOptions other = options;
+  other.seed = 2;
+  EXPECT_NE(regionOverlap(a, b, options).iou, regionOverlap(a, b, other).iou);
+}
+
+TEST(RegionOverlapTest, AnUnboundedRegionIsCutAtTheExtent) {
+  // z >= 0 against the unit cube: the half space is cut to [-2, 2]^2 x [0, 2].
+  const RegionOverlap overlap =
+      regionOverlap(constraint("H1", Quantity::kPosition, box({0, 0, 0}, {1, 1, 1})),
+                    constraint("H1", Quantity::kPosition,
+                               box({-INFINITY, -INFINITY, 0}, {INFINITY, INFINITY, INFINITY})));
+  EXPECT_NEAR(overlap.true_volume, 32.0, 1e-9);
+  EXPECT_NEAR(overlap.iou, 1.0 / 32.0, 0.005);
+}
+
+/// A Cup held by H1, which moves along x at 1 m/s: its opening 5 cm up its z axis, the Cup
+/// turned 90 degrees about z in the TCP.
+Demonstration movingCup() {
+  Demonstration demo;
+  demo.name = "moving_cup";
+  robot::SceneObject cup;
+  cup.name = "Cup";
+  cup.shape.kind = robot::CollisionShape::Kind::kCylinder;
+  cup.shape.size = Eigen::Vector3d(0.04, 0.1, 0);
+  cup.features["opening"] = Pose{Eigen::Vector3d(0, 0, 0.05), Eigen::Vector3d::Zero()}.toIsometry();
+  cup.held_by = "H1";
+  cup.grasp = Pose{Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 90)}.toIsometry();
+  demo.scene.objects = {cup};
+  for (int i = 0; i <= 10; ++i) {
+    demo.times.push_back(0.1 * i);
+    demo.poses["H1"].push_back({Eigen::Vector3d(0.1 * i, 0, 0.8), Eigen::Quaterniond::Identity()});
+  }
+  return demo;
+}
+
+TEST(RegionOverlapTest, RegionsInDifferentFramesAreComparedInTheDemonstrationsWorld) {
+  const Demonstration demo = movingCup();
+  const auto learned =
+      constraint("Bottle.opening", Quantity::kPosition, cylinder("Cup.opening", Pose{}));
+  // The opening at t = 0.5: (0.5, 0, 0.85), turned 90 degrees about z.
+  const Pose opening{Eigen::Vector3d(0.5, 0, 0.85), Eigen::Vector3d(0, 0, 90)};
+  const auto truth = constraint("Bottle.opening", Quantity::kPosition, cylinder("world", opening));
+  EXPECT_NEAR(regionOverlap(learned, truth, demo, 0.52).iou, 1.0, 1e-3);
+  // At t = 0.3 the Cup is 20 cm away: no overlap.
+  EXPECT_EQ(regionOverlap(learned, truth, demo, 0.3).iou, 0.0);
+  // Raised by 5 cm along the opening's z: a third of the union is shared.
+  const Pose raised{Eigen::Vector3d(0.5, 0, 0.9), Eigen::Vector3d(0, 0, 90)};
+  const auto higher = constraint("Bottle.opening", Quantity::kPosition, cylinder("world", raised));
+  EXPECT_NEAR(regionOverlap(learned, higher, demo, 0.5).iou, 1.0 / 3.0, 0.01);
+}
+
+TEST(RegionOverlapTest, RefusesWhatCannotBeCompared) {
+  const auto cup = constraint("H1", Quantity::kPosition, cylinder("Cup.opening", Pose{}));
+  const auto world = constraint("H1", Quantity::kPosition, cylinder("world", Pose{}));
+  EXPECT_THROW(regionOverlap(cup, world), UsageError);
+  EXPECT_THROW(
+      regionOverlap(cup, constraint("H2", Quantity::kPosition, cylinder("Cup.opening", Pose{}))),
+      UsageError);
+  EXPECT_THROW(
+      regionOverlap(cup, constraint("H1", Quantity::kVelocity, cylinder("Cup.opening", Pose{}))),
+      UsageError);
+  const auto handle = constraint("H1", Quantity::kPosition, cylinder("Cup.handle", Pose{}));
+  EXPECT_THROW(regionOverlap(handle, world, movingCup(), 0.5), InputError);
+  OverlapOptions none;
+  none.samples = 0;
+  EXPECT_THROW(regionOverlap(world, world, none), UsageError);
+}
+
+}  // namespace
+}  // namespace stratagem::learning
