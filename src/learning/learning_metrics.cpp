@@ -294,6 +294,43 @@ std::size_t nearestSample(const Demonstration& demo, double time) {
   return time - demo.times[i - 1] <= demo.times[i] - time ? i - 1 : i;
 }
 
+/// Whether a value measured in the region's frame (constrainedValues) lies in the region at
+/// its offset.
+bool holdsMeasured(const PlacedRegion& region, Quantity quantity, const Eigen::VectorXd& value) {
+  if (quantity == Quantity::kJoints) return region.region->contains(value);
+  const Eigen::Vector3d v = value.head<3>();
+  if (quantity == Quantity::kOrientation) return holdsRotation(region, rotationFromRpy(v));
+  return holdsVector(region, quantity, v);
+}
+
+/// Per sample first..last of `demo`: whether every constraint holds on it.
+std::vector<char> holdAll(const std::vector<strategy::DomainConstraint>& constraints,
+                          const Demonstration& demo, std::size_t first, std::size_t last) {
+  std::vector<char> inside(last - first + 1, 1);
+  for (const strategy::DomainConstraint& c : constraints) {
+    const PlacedRegion region = placed(c, Eigen::Isometry3d::Identity());
+    const std::vector<Eigen::VectorXd> values =
+        constrainedValues(demo, {c.object, c.quantity}, c.region.frame, first, last);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!holdsMeasured(region, c.quantity, values[i])) inside[i] = 0;
+  }
+  return inside;
+}
+
+SegmentCoverage coverSamples(const std::vector<strategy::DomainConstraint>& constraints,
+                             const Demonstration& demo, std::size_t first, std::size_t last) {
+  SegmentCoverage segment;
+  const std::vector<char> inside = holdAll(constraints, demo, first, last);
+  segment.samples = static_cast<int>(inside.size());
+  segment.inside = static_cast<int>(std::count(inside.begin(), inside.end(), char{1}));
+  return segment;
+}
+
+void add(const SegmentCoverage& segment, Coverage& coverage) {
+  coverage.samples += segment.samples;
+  coverage.inside += segment.inside;
+}
+
 }  // namespace
 
 KeyframeAccuracy keyframeAccuracy(const std::vector<double>& detected,
@@ -307,6 +344,38 @@ KeyframeAccuracy keyframeAccuracy(const std::vector<double>& detected,
   accuracy.mean_timing_error_seconds =
       pairs.empty() ? 0.0 : total / static_cast<double>(pairs.size());
   return accuracy;
+}
+
+Coverage demonstrationCoverage(const strategy::StrategyGraph& learned, const Demonstration& demo,
+                               const std::vector<double>& keyframes) {
+  if (keyframes.size() != learned.nodes.size())
+    throw UsageError("demonstrationCoverage: " + std::to_string(keyframes.size()) +
+                     " keyframes for " + std::to_string(learned.nodes.size()) + " nodes");
+  if (demo.times.empty()) throw UsageError("demonstrationCoverage: demonstration without samples");
+  Coverage coverage;
+  for (const strategy::Arc& arc : learned.arcs) {
+    if (arc.sub_strategy) throw UsageError("demonstrationCoverage: a sub-strategy arc");
+    const std::size_t from = nearestSample(demo, keyframes[learned.nodeIndex(arc.from).value()]);
+    const std::size_t to = nearestSample(demo, keyframes[learned.nodeIndex(arc.to).value()]);
+    if (to < from) throw UsageError("demonstrationCoverage: keyframes decrease along an arc");
+    SegmentCoverage segment = coverSamples(arc.constraints, demo, from, to);
+    segment.from = arc.from;
+    segment.to = arc.to;
+    add(segment, coverage);
+    coverage.arcs.push_back(std::move(segment));
+  }
+  for (std::size_t n = 0; n < learned.nodes.size(); ++n) {
+    const strategy::Node& node = learned.nodes[n];
+    if (node.constraints.empty()) continue;
+    const std::size_t sample = nearestSample(demo, keyframes[n]);
+    SegmentCoverage segment = coverSamples(node.constraints, demo, sample, sample);
+    segment.from = segment.to = node.id;
+    add(segment, coverage);
+    coverage.nodes.push_back(std::move(segment));
+  }
+  if (coverage.samples > 0)
+    coverage.share = coverage.inside / static_cast<double>(coverage.samples);
+  return coverage;
 }
 
 RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,

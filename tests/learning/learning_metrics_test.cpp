@@ -230,5 +230,63 @@ TEST(RegionOverlapTest, RefusesWhatCannotBeCompared) {
   EXPECT_THROW(regionOverlap(world, world, none), UsageError);
 }
 
+/// A chain start -> n1 -> end over the moving Cup demonstration (keyframes 0, 0.5, 1): on the
+/// first arc H1 stays within x <= 0.3 (a box written about an offset 10 cm along x), the
+/// second arc has no constraint, at n1 H1 lies within 1 cm of (0.5, 0, 0.8), and the Cup's
+/// opening points up throughout the first arc.
+strategy::StrategyGraph learnedChain() {
+  strategy::StrategyGraph graph;
+  graph.name = "learned";
+  graph.nodes.resize(3);
+  graph.nodes[0].id = "start";
+  graph.nodes[1].id = "n1";
+  graph.nodes[2].id = "end";
+  graph.nodes[1].constraints.push_back(
+      constraint("H1", Quantity::kPosition, sphere(0.01, Eigen::Vector3d(0.5, 0, 0.8))));
+  strategy::Arc first;
+  first.from = "start";
+  first.to = "n1";
+  strategy::Region near = box({-0.1, -1, 0}, {0.2, 1, 2});
+  near.offset.xyz = Eigen::Vector3d(0.1, 0, 0);
+  first.constraints.push_back(constraint("H1", Quantity::kPosition, near));
+  first.constraints.push_back(constraint("Cup.opening", Quantity::kAxisZ, cone(5)));
+  strategy::Arc second;
+  second.from = "n1";
+  second.to = "end";
+  graph.arcs = {first, second};
+  return graph;
+}
+
+TEST(CoverageTest, CountsTheSamplesEveryConstraintOfTheirArcOrNodeHolds) {
+  const Coverage coverage = demonstrationCoverage(learnedChain(), movingCup(), {0.0, 0.5, 1.0});
+  ASSERT_EQ(coverage.arcs.size(), 2u);
+  EXPECT_EQ(coverage.arcs[0].from, "start");
+  EXPECT_EQ(coverage.arcs[0].samples, 6);  // t = 0 ... 0.5
+  EXPECT_EQ(coverage.arcs[0].inside, 4);   // x = 0 ... 0.3
+  EXPECT_EQ(coverage.arcs[1].samples, 6);
+  EXPECT_EQ(coverage.arcs[1].inside, 6);
+  ASSERT_EQ(coverage.nodes.size(), 1u);
+  EXPECT_EQ(coverage.nodes[0].from, "n1");
+  EXPECT_EQ(coverage.nodes[0].inside, 1);
+  EXPECT_EQ(coverage.samples, 13);
+  EXPECT_DOUBLE_EQ(coverage.share, 11.0 / 13.0);
+}
+
+TEST(CoverageTest, NodeTimesPickTheSamplesNearestThem) {
+  // n1 at 0.62 takes the sample at 0.6, 10 cm from the node's sphere; the first arc 7 samples.
+  const Coverage coverage = demonstrationCoverage(learnedChain(), movingCup(), {0.0, 0.62, 1.0});
+  EXPECT_EQ(coverage.arcs[0].samples, 7);
+  EXPECT_EQ(coverage.nodes[0].inside, 0);
+}
+
+TEST(CoverageTest, RefusesKeyframesThatDoNotFitTheNodes) {
+  EXPECT_THROW(demonstrationCoverage(learnedChain(), movingCup(), {0.0, 1.0}), UsageError);
+  EXPECT_THROW(demonstrationCoverage(learnedChain(), movingCup(), {0.0, 0.8, 0.5}), UsageError);
+  strategy::StrategyGraph elsewhere = learnedChain();
+  elsewhere.arcs[1].constraints.push_back(
+      constraint("H2", Quantity::kPosition, sphere(0.1, Eigen::Vector3d::Zero())));
+  EXPECT_THROW(demonstrationCoverage(elsewhere, movingCup(), {0.0, 0.5, 1.0}), InputError);
+}
+
 }  // namespace
 }  // namespace stratagem::learning

@@ -20,8 +20,16 @@
 /// IoU = samples in both / samples in either (0 when no sample is in either). The volume
 /// ratio is learned volume / true volume as the regions measure them (Region::volume, an
 /// unbounded region cut as above).
+///
+/// Coverage: a held-back demonstration, its samples split at its node times (the samples
+/// nearest them, as strategy_learning.h splits them), is measured with constrainedValues of
+/// constrained_values.h in each constraint's frame and tested against the constraint's region
+/// at its offset (the constraints module's frame change and regions). An arc's sample is
+/// inside when every constraint of the arc holds on it (an arc without constraints holds every
+/// sample); a node's sample, the one nearest its time, when every constraint of the node does.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "stratagem/learning/demonstration.h"
@@ -74,5 +82,30 @@ RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
 RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
                             const strategy::DomainConstraint& truth, const Demonstration& demo,
                             double time, const OverlapOptions& options = {});
+
+/// How much of a demonstration one arc's or node's constraints hold.
+struct SegmentCoverage {
+  std::string from;  ///< node id of the arc's start (the node's id for a node)
+  std::string to;    ///< node id of the arc's end (the node's id for a node)
+  int samples = 0;   ///< samples tested
+  int inside = 0;    ///< of those, samples on which every constraint holds
+};
+
+/// How much of a demonstration a learned strategy's constraints hold.
+struct Coverage {
+  std::vector<SegmentCoverage> arcs;   ///< per arc, in the strategy's order
+  std::vector<SegmentCoverage> nodes;  ///< per node with constraints, in the strategy's order
+  int samples = 0;                     ///< every sample tested (arcs' and nodes')
+  int inside = 0;                      ///< of those, the samples inside
+  double share = 1.0;                  ///< inside / samples (1 when nothing was tested)
+};
+
+/// The coverage of `demo` by `learned` (a strategy whose arcs join its nodes in time order),
+/// `keyframes` the demonstration's time of each node of `learned`, in node order. Throws
+/// UsageError when the keyframes do not match the nodes in number or decrease along an arc,
+/// for a sub-strategy arc; InputError as constrainedValues does for an object or frame that
+/// `demo` does not have; UsageError as makeRegion does for a region that does not fit.
+Coverage demonstrationCoverage(const strategy::StrategyGraph& learned, const Demonstration& demo,
+                               const std::vector<double>& keyframes);
 
 }  // namespace stratagem::learning
