@@ -51,6 +51,7 @@ add_subdirectory(src/learning)
 add_subdirectory(src/validation)
 add_subdirectory(src/planning)
 add_subdirectory(src/experiments)
+add_subdirectory(src/demos)
 add_subdirectory(src/cli)
 
 if(STRATAGEM_BUILD_TESTS)

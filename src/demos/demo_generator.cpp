@@ -1,0 +1,122 @@
+#include "stratagem/demos/demo_generator.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "stratagem/core/error.h"
+#include "stratagem/core/termination.h"
+#include "stratagem/planning/shortcut.h"
+#include "stratagem/planning/strategy_planner.h"
+
+namespace stratagem::demos {
+namespace {
+
+std::uint64_t splitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+/// NAME_01 ... with as many digits as the count needs (at least two).
+std::string demoName(const std::string& name, int index, int count) {
+  const int digits = std::max(2, static_cast<int>(std::to_string(count).size()));
+  return fmt::format("{}_{:0{}}", name, index + 1, digits);
+}
+
+/// The solved plan for one attempt, shortened when asked; nullopt when it did not plan.
+std::optional<planning::Plan> planAttempt(const robot::RobotModel& robot, const robot::Scene& scene,
+                                          const strategy::StrategyGraph& expanded,
+                                          const DemoGenOptions& options, std::uint64_t seed,
+                                          Rng& rng) {
+  const Eigen::VectorXd start = robot::startConfiguration(robot, scene);
+  planning::StrategyPlanOptions plan_options;
+  plan_options.planner = options.planner;
+  plan_options.parameters = options.parameters;
+  plan_options.parameters.seed = seed;
+  planning::Plan plan = planning::planStrategy(robot, scene, expanded, start, plan_options,
+                                               Termination::timeBudget(options.budget_s));
+  if (!plan.solved() || plan.configurations.size() < 2) return std::nullopt;
+  if (options.shortcut) {
+    const planning::PlanningProblem whole(robot, scene, expanded, start, plan_options.parameters);
+    plan = planning::shortcut(whole, plan, rng);
+  }
+  return plan;
+}
+
+}  // namespace
+
+void checkDemoGenOptions(const DemoGenOptions& options) {
+  if (options.count < 1) throw UsageError("demo-gen: the count must be at least 1");
+  if (options.name.empty()) throw UsageError("demo-gen: the name must not be empty");
+  if (!(options.placement_jitter_m >= 0) || !(options.placement_yaw_deg >= 0))
+    throw UsageError("demo-gen: placement jitter and yaw must be >= 0");
+  if (!(options.budget_s > 0)) throw UsageError("demo-gen: the budget must be positive");
+  if (options.attempts < 1) throw UsageError("demo-gen: attempts must be at least 1");
+  const auto& names = planning::plannerNames();
+  if (std::find(names.begin(), names.end(), options.planner) == names.end())
+    throw UsageError("demo-gen: unknown planner " + options.planner);
+  checkTimingOptions(options.timing);
+  checkNoiseOptions(options.noise);
+  planning::checkParameters(options.parameters);
+}
+
+std::uint64_t demoSeed(std::uint64_t seed, int index, int attempt) {
+  const auto i = static_cast<std::uint64_t>(index), a = static_cast<std::uint64_t>(attempt);
+  return splitMix64(splitMix64(splitMix64(seed) ^ i) ^ a);
+}
+
+std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotModel& robot,
+                                                            const robot::Scene& scene,
+                                                            const strategy::StrategyGraph& expanded,
+                                                            const DemoGenOptions& options,
+                                                            int index,
+                                                            const DemoProgressCallback& progress) {
+  checkDemoGenOptions(options);
+  const auto began = std::chrono::steady_clock::now();
+  for (int attempt = 0; attempt < options.attempts; ++attempt) {
+    if (progress) {
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - began;
+      progress({index, options.count, attempt, elapsed.count()});
+    }
+    Rng rng(demoSeed(options.seed, index, attempt));
+    const std::uint64_t planner_seed = rng.next();
+    robot::Scene placed =
+        placedScene(scene, options.placement_jitter_m, rng, options.placement_yaw_deg, &robot);
+    const auto plan = planAttempt(robot, placed, expanded, options, planner_seed, rng);
+    if (!plan) continue;
+    GeneratedDemonstration made;
+    made.motion = humanLikeMotion(robot, expanded, *plan, options.timing, rng);
+    made.demo = recordDemonstration(robot, placed, made.motion, options.noise,
+                                    demoName(options.name, index, options.count), rng);
+    made.scene = std::move(placed);
+    made.planner_seed = planner_seed;
+    made.attempts = attempt + 1;
+    return made;
+  }
+  return std::nullopt;
+}
+
+std::vector<learning::Demonstration> generateDemonstrations(const robot::RobotModel& robot,
+                                                            const robot::Scene& scene,
+                                                            const strategy::StrategyGraph& expanded,
+                                                            const DemoGenOptions& options,
+                                                            const DemoProgressCallback& progress) {
+  checkDemoGenOptions(options);
+  const auto began = std::chrono::steady_clock::now();
+  std::vector<learning::Demonstration> demos;
+  for (int index = 0; index < options.count; ++index) {
+    auto made = generateDemonstration(robot, scene, expanded, options, index, [&](DemoProgress p) {
+      if (!progress) return;
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - began;
+      p.elapsed_s = elapsed.count();
+      progress(p);
+    });
+    if (made) demos.push_back(std::move(made->demo));
+  }
+  return demos;
+}
+
+}  // namespace stratagem::demos

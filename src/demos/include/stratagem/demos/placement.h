@@ -1,0 +1,31 @@
+#pragma once
+/// @file Varied object placement: a scene whose fixed objects are moved a little on their
+/// support, for demonstrations in varied scenes and for "new scenes" in evaluation.
+
+#include "stratagem/core/rng.h"
+#include "stratagem/robot/robot_model.h"
+#include "stratagem/robot/scene.h"
+
+namespace stratagem::demos {
+
+/// Largest yaw turn of a placed object by default, degrees.
+inline constexpr double kDefaultPlacementYawDeg = 10.0;
+
+/// `scene` with its fixed objects (no `held_by`) moved by up to `jitter_m` in world x and y
+/// (uniform) and turned by up to `yaw_deg` about the world z axis through their origin.
+///
+/// Which objects move: a fixed box that another fixed object stands on (the other's lowest
+/// point within 1 cm of the box's top, its centre over the box's top face) is a support, such
+/// as a table: it stays, so what stands on it stays on it. Every other fixed object moves; its
+/// centre stays over its support's top face. Held objects move with their holder anyway.
+/// Collision-free: two objects whose heights overlap keep their footprints (circles around
+/// their axis-aligned bounding boxes) apart when they were apart, and otherwise come no closer
+/// than they were; and, when `robot` is given, the robot at the scene's start configuration,
+/// with its held objects, touches no placed object. An object is drawn again (at most 20 times
+/// each) when it breaks a rule and stays where it was when no draw keeps them. Pre-condition:
+/// jitter_m >= 0, yaw_deg >= 0 (UsageError).
+robot::Scene placedScene(const robot::Scene& scene, double jitter_m, Rng& rng,
+                         double yaw_deg = kDefaultPlacementYawDeg,
+                         const robot::RobotModel* robot = nullptr);
+
+}  // namespace stratagem::demos
