@@ -17,7 +17,8 @@ robot::SceneObject cylinder(const std::string& name, double length) {
   object.name = name;
   object.shape.kind = robot::CollisionShape::Kind::kCylinder;
   object.shape.size = Eigen::Vector3d(0.04, length, 0);
-  object.features["opening"] = Pose{Eigen::Vector3d(0, 0, length / 2), {}}.toIsometry();
+  object.features["opening"] =
+      Pose{Eigen::Vector3d(0, 0, length / 2), Eigen::Vector3d::Zero()}.toIsometry();
   return object;
 }
 

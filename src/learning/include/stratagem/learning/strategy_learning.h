@@ -1,0 +1,156 @@
+#pragma once
+/// @file Learning a simple strategy (a chain of nodes) from aligned demonstrations: equation (2)
+/// of the paper's section VI, the smallest region of each candidate enclosing the values of a
+/// segment, and a criterion that keeps the informative ones.
+///
+/// Nodes `start`, `n1`, ..., `end`, one per keyframe of the common chain; arc k joins node k to
+/// node k + 1 and holds on samples [keyframe k, keyframe k + 1] of every demonstration (the
+/// samples nearest those times).
+///
+/// Candidates (constrained object x quantity x reference frame x region type):
+/// - objects: every pose entity of the demonstrations (constrained_values.h) that moves — not
+///   a fixed scene object (no pose channels, not held) — with position (box, sphere, cylinder;
+///   solid cones only with LearningOptions::position_cones: near its apex a cone is a sliver
+///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone) and velocity
+///   (box, sphere, cylinder, cone; unless LearningOptions::velocity is off); every hand G<n>
+///   with joints (box); every sensor F<n> with force (every type);
+/// - frames: world and, per moving rigid body (an object and its features, a held object with
+///   its holder), one frame: its object's first feature, else the object, else the hand TCP
+///   (features are the symbolic frames a scene defines so that strategies transfer). Fixed
+///   objects are the world's body. Joints are in the world frame only, forces in every frame;
+/// - left out: an entity in a frame on its own rigid body, and an entity whose pose in the
+///   frame does not vary over the whole demonstrations (moves less than
+///   LearningOptions::still_distance and turns less than still_angle_deg).
+///
+/// Values: the segment's values of all demonstrations together, each in its own frames (a cup
+/// moved between demonstrations moves its frame). Each candidate is fitted with fitRegion,
+/// padded by LearningOptions::padding / angle_padding_deg.
+///
+/// The informativeness criterion. For a fitted region of volume V:
+/// - the sweep ratio V / V_all, V_all the volume of the same type fitted to the values of the
+///   whole demonstrations in the same frame: how much of what the quantity does over the whole
+///   task the segment allows;
+/// - the workspace ratio V / W (the normalised volume), W the reference of the quantity:
+///   positions the box of the recorded workspace (every pose entity's world positions, grown
+///   by workspace_margin on each side), directions (a cone on an axis, velocity or force) the
+///   full sphere 4 pi sr, every other region (joints, vectors) V_all of a box.
+/// A candidate is informative when V / W <= max_workspace_ratio and either V / V_all <=
+/// max_sweep_ratio or, for a direction cone, V / W <= max_invariant_ratio: an orientation held
+/// tightly over the whole task (the cup upright) constrains every segment although the segment
+/// does not differ from the rest; a position does not (a path in few demonstrations is always
+/// thin, and that is no constraint).
+/// Per (rigid body, quantity) — two axes of one body that point the same way count as one, and
+/// so do a position of body A in a frame on B and one of B in a frame on A —
+/// the candidate of smallest V / W is kept, at most max_axes_per_body axes per body (two fix
+/// its rotation), and of those at most max_per_arc (max_per_node) per arc (node), the smallest
+/// first. Ties (V / W equal to 6 digits, as one region in two frames of one rotation): for
+/// directions the world frame first (gravity: "upright"), for the rest the object frames first
+/// (they transfer to other scenes), then the earlier object.
+///
+/// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
+/// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg (one
+/// demonstration gives a point, which no planner reaches exactly); positions as boxes and
+/// spheres only (through a few points a cylinder fits a thin shell that says nothing more),
+/// no velocities (a node is an instant). `start` and `end` get none (the start is where the
+/// robot is).
+/// Durations: arc k allows [min / (1 + m), max * (1 + m)] of the demonstrated durations of
+/// segment k, m = duration_margin. `moving`: the hand TCPs H<n> and hands G<n> that move on the
+/// segment in every demonstration (TCP more than move_distance or move_angle_deg from where it
+/// was at the segment's start, joints more than move_angle_deg), the others being still in
+/// every demonstration (less than still_distance, still_angle_deg); when a group is neither,
+/// `moving` is left unset (every group may move).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stratagem/core/termination.h"
+#include "stratagem/learning/constrained_values.h"
+#include "stratagem/learning/demonstration.h"
+#include "stratagem/strategy/strategy_graph.h"
+
+namespace stratagem::learning {
+
+/// How learnStrategy learns. Lengths in metres, angles in degrees, times in seconds.
+struct LearningOptions {
+  std::string strategy_name = "learned";  ///< the `strategy:` name written
+  std::filesystem::path robot;            ///< default robot setup written (may be empty)
+  std::filesystem::path scene;            ///< default scene written (may be empty)
+  double padding = 0.005;                 ///< added to every region's outer bounds (m, m/s, N, rad)
+  double angle_padding_deg = 2.0;         ///< added to every cone's and angle box's bounds
+  double min_node_size = 0.01;            ///< least padding of node regions (m, m/s, N, rad)
+  double min_node_angle_deg = 5.0;        ///< least angle padding of node regions
+  double workspace_margin = 0.1;          ///< grows the workspace box on each side
+  double max_workspace_ratio = 0.1;       ///< largest V / W of an informative region
+  double max_sweep_ratio = 0.25;          ///< largest V / V_all of an informative region
+  double max_invariant_ratio = 0.01;      ///< largest V / W of a direction cone held throughout
+  int max_per_arc = 3;                    ///< constraints kept per arc, >= 0
+  int max_per_node = 2;                   ///< constraints kept per node, >= 0
+  int max_axes_per_body = 2;              ///< axis constraints kept per body and arc or node, >= 0
+  bool position_cones = false;            ///< fit solid cones to positions too
+  bool velocity = true;                   ///< learn velocity constraints
+  double duration_margin = 0.25;          ///< relative widening of the duration bounds, >= 0
+  double still_distance = 0.005;          ///< a TCP or pose moving less is still
+  double still_angle_deg = 2.0;           ///< a TCP, pose or joint turning less is still
+  double move_distance = 0.02;            ///< a TCP moving more moves
+  double move_angle_deg = 5.0;            ///< a TCP or joint turning more moves
+  ConstrainedValueOptions values;         ///< velocity window
+  std::uint64_t seed = 1;                 ///< seed of the region fits
+};
+
+/// The node times that learning used for one demonstration.
+struct DemoNodes {
+  std::string name;                ///< the demonstration's file stem
+  std::vector<std::string> nodes;  ///< node ids, in chain order
+  std::vector<double> keyframes;   ///< the time of each node in that demonstration, seconds
+};
+
+/// One constraint learning kept, with its figures.
+struct KeptConstraint {
+  std::string summary;         ///< strategy::toShortString of the constraint
+  double volume = 0;           ///< V of the region
+  double workspace_ratio = 0;  ///< V / W
+  double sweep_ratio = 0;      ///< V / V_all
+};
+
+/// What learning found on one arc (or, with from == to, one node).
+struct ArcReport {
+  std::string from;                         ///< node id
+  std::string to;                           ///< node id (== from for a node's constraints)
+  int candidates = 0;                       ///< regions fitted
+  int kept = 0;                             ///< constraints kept
+  std::vector<KeptConstraint> constraints;  ///< the kept ones, in the order written
+};
+
+/// The learning report (FORMATS.md "Learning report").
+struct LearnReport {
+  std::vector<DemoNodes> demos;  ///< per demonstration, the node times
+  std::vector<ArcReport> arcs;   ///< per arc, in chain order
+  std::vector<ArcReport> nodes;  ///< per interior node, in chain order (from == to)
+  double seconds = 0;            ///< wall-clock time of learning
+};
+
+/// A learned strategy and how it was learned.
+struct LearnedStrategy {
+  strategy::StrategyGraph strategy;  ///< the chain start, n1, ..., end
+  LearnReport report;                ///< what learning found
+};
+
+/// Learns a chain strategy from demonstrations as the file comment says. keyframes[d]: the
+/// node times of demos[d], all of one length K >= 2, strictly increasing, the first and last
+/// the demonstration's first and last time (within 1e-6 s). Every demonstration must have the
+/// entities, hands and sensors of the first. Throws InputError (file: the demonstration's
+/// name) for keyframes that break this or demonstrations that differ, UsageError for no
+/// demonstration or options out of range. `termination` is passed to every region fit.
+LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
+                              const std::vector<std::vector<double>>& keyframes,
+                              const LearningOptions& options = {},
+                              const Termination& termination = {});
+
+/// The learning report as JSON (FORMATS.md "Learning report", format
+/// `stratagem.learn-report/1`), with the optional extras `nodes`, `constraints` per arc and
+/// node, and `seconds`.
+std::string learnReportJson(const LearnReport& report);
+
+}  // namespace stratagem::learning

@@ -1,0 +1,618 @@
+#include "stratagem/learning/strategy_learning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <tuple>
+
+#include "stratagem/core/error.h"
+#include "stratagem/core/pose.h"
+#include "stratagem/learning/region_fit.h"
+
+namespace stratagem::learning {
+namespace {
+
+using strategy::RegionType;
+
+/// Most values a reference fit (V_all) takes from the whole demonstrations: every k-th sample
+/// beyond it (the reference is a normaliser, its exact size matters little).
+constexpr std::size_t kMaxReferenceValues = 600;
+/// Two axes of one body whose directions differ less than this are one direction.
+constexpr double kSameDirectionCos = 0.9998;  // 1 degree
+/// Keyframes may miss the demonstration's ends by this much, seconds.
+constexpr double kEndTolerance = 1e-6;
+
+/// Samples first..last (inclusive) of each demonstration.
+using SampleRanges = std::vector<std::pair<std::size_t, std::size_t>>;
+
+/// A candidate constraint: what, in which frame, with which region type.
+struct Candidate {
+  CandidateObject object;
+  std::string frame;
+  RegionType type = RegionType::kBox;
+  std::string body;        ///< the rigid body carrying the object
+  std::string frame_body;  ///< the rigid body carrying the frame ("world" for the world)
+};
+
+/// A fitted, informative candidate.
+struct Scored {
+  const Candidate* candidate = nullptr;
+  FittedRegion fit;
+  double workspace_ratio = 0;
+  double sweep_ratio = 0;
+};
+
+/// What every arc and node fit shares: the demonstrations, the candidates, the references.
+struct Learner {
+  const std::vector<Demonstration>& demos;
+  const LearningOptions& options;
+  const Termination& termination;
+  std::vector<Candidate> candidates;
+  double workspace_volume = 0;
+  std::map<std::tuple<std::string, Quantity, std::string, RegionType>, double> references;
+};
+
+bool isFixedObject(const Demonstration& demo, std::string_view entity) {
+  const robot::SceneObject* object = demo.scene.findObject(entity.substr(0, entity.find('.')));
+  return object && !object->held_by && !demo.poses.contains(object->name);
+}
+
+/// The rigid body of a pose entity, fixed objects being the world's.
+std::string bodyOf(const Demonstration& demo, std::string_view entity) {
+  return isFixedObject(demo, entity) ? "world" : rigidBodyOf(demo, entity);
+}
+
+/// World, then one frame per moving rigid body (its object's first feature, else the object,
+/// else the hand TCP) in entity order; world last for the tie-breaking of the file comment.
+std::vector<std::string> referenceFrames(const Demonstration& demo) {
+  std::vector<std::string> frames;
+  std::vector<std::string> bodies;
+  for (const std::string& entity : poseEntities(demo)) {
+    const std::string body = bodyOf(demo, entity);
+    if (body == "world" || std::find(bodies.begin(), bodies.end(), body) != bodies.end()) continue;
+    const robot::SceneObject* object = demo.scene.findObject(entity);
+    const bool take = !object || object->features.empty();
+    if (!take && entity.find('.') == std::string::npos) continue;  // its first feature follows
+    bodies.push_back(body);
+    frames.push_back(entity);
+  }
+  frames.push_back("world");
+  return frames;
+}
+
+/// Whether the entity's pose in `frame` changes over some demonstration.
+bool varies(const std::vector<Demonstration>& demos, const std::string& entity,
+            const std::string& frame, const LearningOptions& options) {
+  const double still_angle = degToRad(options.still_angle_deg);
+  for (const Demonstration& demo : demos) {
+    const Eigen::Isometry3d first =
+        framePose(demo, frame, 0).inverse() * framePose(demo, entity, 0);
+    for (std::size_t i = 1; i < demo.times.size(); ++i) {
+      const Eigen::Isometry3d now =
+          framePose(demo, frame, i).inverse() * framePose(demo, entity, i);
+      const Eigen::AngleAxisd turn(first.linear().transpose() * now.linear());
+      if ((now.translation() - first.translation()).norm() > options.still_distance ||
+          std::abs(turn.angle()) > still_angle) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+std::optional<int> axisIndex(Quantity quantity) {
+  if (quantity == Quantity::kAxisX) return 0;
+  if (quantity == Quantity::kAxisY) return 1;
+  if (quantity == Quantity::kAxisZ) return 2;
+  return std::nullopt;
+}
+
+std::vector<RegionType> typesOf(Quantity quantity, const LearningOptions& options) {
+  using enum RegionType;
+  if (quantity == Quantity::kJoints) return {kBox};
+  if (axisIndex(quantity)) return {kCone};
+  if (quantity == Quantity::kPosition && !options.position_cones) return {kBox, kSphere, kCylinder};
+  return {kBox, kSphere, kCylinder, kCone};
+}
+
+/// Whether a candidate is fitted at nodes: positions only as boxes and spheres (through one
+/// point per demonstration a cylinder or cone fits a thin shell that says nothing more), and no
+/// velocities.
+bool fitsNodes(const Candidate& c) {
+  if (c.object.quantity == Quantity::kVelocity) return false;
+  return c.object.quantity != Quantity::kPosition || c.type == RegionType::kBox ||
+         c.type == RegionType::kSphere;
+}
+
+void addCandidates(std::vector<Candidate>& out, const Demonstration& demo,
+                   const CandidateObject& object, const std::string& frame, const std::string& body,
+                   const LearningOptions& options) {
+  for (const RegionType type : typesOf(object.quantity, options)) {
+    out.push_back({object, frame, type, body, frame == "world" ? "world" : bodyOf(demo, frame)});
+  }
+}
+
+/// Every candidate of the file comment, frames outer (world last), then objects.
+std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
+                                     const LearningOptions& options) {
+  const Demonstration& demo = demos.front();
+  std::vector<Candidate> out;
+  constexpr Quantity kPoseQuantities[] = {Quantity::kPosition, Quantity::kAxisZ, Quantity::kAxisX,
+                                          Quantity::kAxisY, Quantity::kVelocity};
+  for (const std::string& frame : referenceFrames(demo)) {
+    const std::string frame_body = frame == "world" ? "world" : bodyOf(demo, frame);
+    for (const std::string& entity : poseEntities(demo)) {
+      const std::string body = bodyOf(demo, entity);
+      if (body == "world" || body == frame_body || !varies(demos, entity, frame, options)) continue;
+      for (const Quantity quantity : kPoseQuantities) {
+        if (quantity == Quantity::kVelocity && !options.velocity) continue;
+        addCandidates(out, demo, {entity, quantity}, frame, body, options);
+      }
+    }
+    for (const auto& [sensor, readings] : demo.forces) {
+      addCandidates(out, demo, {sensor, Quantity::kForce}, frame, sensor, options);
+    }
+  }
+  for (const auto& [hand, values] : demo.joints) {
+    addCandidates(out, demo, {hand, Quantity::kJoints}, "world", hand, options);
+  }
+  return out;
+}
+
+/// The samples of the whole of each demonstration, at most kMaxReferenceValues in all.
+std::vector<Eigen::VectorXd> wholeValues(const std::vector<Demonstration>& demos,
+                                         const Candidate& c, const LearningOptions& options) {
+  std::size_t total = 0;
+  for (const Demonstration& demo : demos) total += demo.times.size();
+  const std::size_t stride = std::max<std::size_t>(1, total / kMaxReferenceValues);
+  std::vector<Eigen::VectorXd> values;
+  for (const Demonstration& demo : demos) {
+    const auto all =
+        constrainedValues(demo, c.object, c.frame, 0, demo.times.size() - 1, options.values);
+    for (std::size_t i = 0; i < all.size(); i += stride) values.push_back(all[i]);
+  }
+  return values;
+}
+
+std::vector<Eigen::VectorXd> rangeValues(const std::vector<Demonstration>& demos,
+                                         const Candidate& c, const SampleRanges& ranges,
+                                         const LearningOptions& options) {
+  std::vector<Eigen::VectorXd> values;
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    const auto part = constrainedValues(demos[d], c.object, c.frame, ranges[d].first,
+                                        ranges[d].second, options.values);
+    values.insert(values.end(), part.begin(), part.end());
+  }
+  return values;
+}
+
+RegionFitOptions fitOptions(const LearningOptions& options, bool node) {
+  RegionFitOptions fit;
+  fit.padding = node ? std::max(options.padding, options.min_node_size) : options.padding;
+  fit.angle_padding_deg = node ? std::max(options.angle_padding_deg, options.min_node_angle_deg)
+                               : options.angle_padding_deg;
+  fit.seed = options.seed;
+  return fit;
+}
+
+/// V_all of a candidate, fitted once.
+double referenceVolume(Learner& learner, const Candidate& c) {
+  const auto key = std::make_tuple(c.object.object, c.object.quantity, c.frame, c.type);
+  if (const auto found = learner.references.find(key); found != learner.references.end()) {
+    return found->second;
+  }
+  const auto values = wholeValues(learner.demos, c, learner.options);
+  const double volume =
+      fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
+                fitOptions(learner.options, false), learner.termination)
+          .volume;
+  learner.references.emplace(key, volume);
+  return volume;
+}
+
+bool isDirectionCone(const Candidate& c) {
+  return c.type == RegionType::kCone && c.object.quantity != Quantity::kPosition;
+}
+
+/// W of the file comment.
+double workspaceVolume(Learner& learner, const Candidate& c) {
+  if (c.object.quantity == Quantity::kPosition) return learner.workspace_volume;
+  if (isDirectionCone(c)) return 4 * kPi;
+  Candidate box = c;
+  box.type = RegionType::kBox;
+  return referenceVolume(learner, box);
+}
+
+/// The box of every pose entity's world positions, grown by the margin.
+double recordedWorkspaceVolume(const std::vector<Demonstration>& demos, double margin) {
+  Eigen::AlignedBox3d box;
+  for (const Demonstration& demo : demos) {
+    for (const std::string& entity : poseEntities(demo)) {
+      for (std::size_t i = 0; i < demo.times.size(); ++i) {
+        box.extend(framePose(demo, entity, i).translation());
+      }
+    }
+  }
+  return (box.sizes().array() + 2 * margin).prod();
+}
+
+/// The fitted candidate with its ratios when it is informative.
+std::optional<Scored> score(Learner& learner, const Candidate& c,
+                            const std::vector<Eigen::VectorXd>& values, bool node) {
+  Scored s{&c, fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
+                         fitOptions(learner.options, node), learner.termination)};
+  if (!std::isfinite(s.fit.volume)) return std::nullopt;
+  const double reference = referenceVolume(learner, c);
+  s.workspace_ratio = s.fit.volume / workspaceVolume(learner, c);
+  s.sweep_ratio = reference > 0 ? s.fit.volume / reference : 1.0;
+  const LearningOptions& o = learner.options;
+  const bool invariant = isDirectionCone(c) && s.workspace_ratio <= o.max_invariant_ratio;
+  if (s.workspace_ratio > o.max_workspace_ratio) return std::nullopt;
+  if (s.sweep_ratio > o.max_sweep_ratio && !invariant) return std::nullopt;
+  return s;
+}
+
+/// The world direction of an axis candidate at the first sample.
+Eigen::Vector3d axisDirection(const Demonstration& demo, const Candidate& c) {
+  return framePose(demo, c.object.object, 0).linear().col(*axisIndex(c.object.quantity));
+}
+
+/// Whether two kept candidates constrain the same thing (the file comment's keys).
+bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) {
+  if (a.object.quantity == Quantity::kPosition && b.object.quantity == Quantity::kPosition &&
+      a.body == b.frame_body && a.frame_body == b.body) {
+    return true;  // the same relative position seen from the other body
+  }
+  if (a.body != b.body) return false;
+  if (axisIndex(a.object.quantity) && axisIndex(b.object.quantity)) {
+    return std::abs(axisDirection(demo, a).dot(axisDirection(demo, b))) > kSameDirectionCos;
+  }
+  return a.object.quantity == b.object.quantity;
+}
+
+/// The order of kept candidates: V / W (to 6 significant digits, so that one region in two
+/// frames of one rotation ties), then the world frame first for directions (gravity) and last
+/// for positions and the rest (object frames transfer to other scenes).
+std::pair<long long, int> rank(const Scored& s) {
+  constexpr double kDigits = 1e6;
+  const double ratio = std::max(s.workspace_ratio, 1e-300);
+  const bool world = s.candidate->frame == "world";
+  const bool direction = isDirectionCone(*s.candidate);
+  return {std::llround(std::log(ratio) * kDigits), world == direction ? 0 : 1};
+}
+
+/// The informative ones, smallest V / W first, one per key, at most max_axes_per_body axes of
+/// a body (two fix its rotation), at most `limit`.
+std::vector<Scored> keepInformative(const Demonstration& demo, std::vector<Scored> scored,
+                                    int limit, int max_axes_per_body) {
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const Scored& a, const Scored& b) { return rank(a) < rank(b); });
+  std::vector<Scored> kept;
+  for (Scored& s : scored) {
+    if (static_cast<int>(kept.size()) >= limit) break;
+    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const Scored& k) {
+      return sameKey(demo, *k.candidate, *s.candidate);
+    });
+    const auto axes = std::count_if(kept.begin(), kept.end(), [&](const Scored& k) {
+      return k.candidate->body == s.candidate->body && axisIndex(k.candidate->object.quantity);
+    });
+    const bool axis = axisIndex(s.candidate->object.quantity).has_value();
+    if (!duplicate && !(axis && axes >= max_axes_per_body)) kept.push_back(std::move(s));
+  }
+  return kept;
+}
+
+strategy::DomainConstraint constraintOf(const Scored& s) {
+  strategy::DomainConstraint constraint;
+  constraint.object = s.candidate->object.object;
+  constraint.quantity = s.candidate->object.quantity;
+  constraint.region = s.fit.region;
+  constraint.region.frame = s.candidate->frame;
+  return constraint;
+}
+
+/// Learns the constraints of one arc or node: `ranges` per demonstration; `still` bodies are
+/// left to `moving`.
+std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner,
+                                                         const SampleRanges& ranges, bool node,
+                                                         const std::vector<std::string>& still,
+                                                         ArcReport& report) {
+  std::vector<Scored> scored;
+  for (const Candidate& c : learner.candidates) {
+    if (node && !fitsNodes(c)) continue;
+    if (std::find(still.begin(), still.end(), c.body) != still.end()) continue;
+    ++report.candidates;
+    if (auto s = score(learner, c, rangeValues(learner.demos, c, ranges, learner.options), node)) {
+      scored.push_back(std::move(*s));
+    }
+  }
+  const int limit = node ? learner.options.max_per_node : learner.options.max_per_arc;
+  std::vector<strategy::DomainConstraint> constraints;
+  for (const Scored& s : keepInformative(learner.demos.front(), std::move(scored), limit,
+                                         learner.options.max_axes_per_body)) {
+    constraints.push_back(constraintOf(s));
+    report.constraints.push_back({strategy::toShortString(constraints.back()), s.fit.volume,
+                                  s.workspace_ratio, s.sweep_ratio});
+  }
+  report.kept = static_cast<int>(constraints.size());
+  return constraints;
+}
+
+// ---- keyframes, durations, moving groups ------------------------------------------------------
+
+std::size_t nearestSample(const std::vector<double>& times, double t) {
+  const auto next = std::lower_bound(times.begin(), times.end(), t);
+  if (next == times.begin()) return 0;
+  if (next == times.end()) return times.size() - 1;
+  const auto i = static_cast<std::size_t>(next - times.begin());
+  return t - times[i - 1] <= times[i] - t ? i - 1 : i;
+}
+
+[[noreturn]] void refuse(const Demonstration& demo, const std::string& problem,
+                         const std::string& key, const std::string& value) {
+  throw InputError(SourceLocation{demo.name, 0, 0}, problem, key, value);
+}
+
+void checkKeyframes(const Demonstration& demo, const std::vector<double>& keyframes,
+                    std::size_t count) {
+  const std::string text = nlohmann::json(keyframes).dump();
+  if (keyframes.size() != count || count < 2) {
+    refuse(demo, "every demonstration needs one keyframe per node of the common chain (>= 2)",
+           "keyframes", text);
+  }
+  if (std::abs(keyframes.front() - demo.times.front()) > kEndTolerance ||
+      std::abs(keyframes.back() - demo.times.back()) > kEndTolerance) {
+    refuse(demo, "the first and last keyframes must be the demonstration's first and last time",
+           "keyframes", text);
+  }
+  for (std::size_t k = 1; k < keyframes.size(); ++k) {
+    if (!(keyframes[k] > keyframes[k - 1])) {
+      refuse(demo, "keyframes must be strictly increasing", "keyframes", text);
+    }
+  }
+}
+
+/// Samples of segment k (node k to node k + 1) of every demonstration.
+SampleRanges segmentRanges(const std::vector<Demonstration>& demos,
+                           const std::vector<std::vector<double>>& keyframes, std::size_t k) {
+  SampleRanges ranges;
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    ranges.emplace_back(nearestSample(demos[d].times, keyframes[d][k]),
+                        nearestSample(demos[d].times, keyframes[d][k + 1]));
+  }
+  return ranges;
+}
+
+/// The sample of node k of every demonstration, as one-sample ranges.
+SampleRanges nodeRanges(const std::vector<Demonstration>& demos,
+                        const std::vector<std::vector<double>>& keyframes, std::size_t k) {
+  SampleRanges ranges;
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    const std::size_t i = nearestSample(demos[d].times, keyframes[d][k]);
+    ranges.emplace_back(i, i);
+  }
+  return ranges;
+}
+
+TimeUnion durationOf(const std::vector<std::vector<double>>& keyframes, std::size_t k,
+                     double margin) {
+  double lo = infinityOf<double>();
+  double hi = 0;
+  for (const std::vector<double>& times : keyframes) {
+    lo = std::min(lo, times[k + 1] - times[k]);
+    hi = std::max(hi, times[k + 1] - times[k]);
+  }
+  return TimeUnion(lo / (1 + margin), hi * (1 + margin));
+}
+
+enum class Motion { kStill, kMoving, kUnclear };
+
+/// How far a group gets from where it was at the segment's start: metres and degrees.
+std::pair<double, double> excursion(const Demonstration& demo, const std::string& group,
+                                    std::pair<std::size_t, std::size_t> range) {
+  double distance = 0;
+  double angle = 0;
+  if (const auto hand = demo.joints.find(group); hand != demo.joints.end()) {
+    for (std::size_t i = range.first; i <= range.second; ++i) {
+      const Eigen::VectorXd change = hand->second[i] - hand->second[range.first];
+      angle = std::max(angle, radToDeg(change.cwiseAbs().maxCoeff()));
+    }
+    return {distance, angle};
+  }
+  const Eigen::Isometry3d first = framePose(demo, group, range.first);
+  for (std::size_t i = range.first; i <= range.second; ++i) {
+    const Eigen::Isometry3d now = framePose(demo, group, i);
+    distance = std::max(distance, (now.translation() - first.translation()).norm());
+    const Eigen::AngleAxisd turn(first.linear().transpose() * now.linear());
+    angle = std::max(angle, radToDeg(std::abs(turn.angle())));
+  }
+  return {distance, angle};
+}
+
+Motion motionOf(const std::vector<Demonstration>& demos, const std::string& group,
+                const SampleRanges& ranges, const LearningOptions& options) {
+  bool all_still = true;
+  bool all_moving = true;
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    const auto [distance, angle] = excursion(demos[d], group, ranges[d]);
+    all_still = all_still && distance < options.still_distance && angle < options.still_angle_deg;
+    all_moving = all_moving && (distance > options.move_distance || angle > options.move_angle_deg);
+  }
+  return all_moving ? Motion::kMoving : all_still ? Motion::kStill : Motion::kUnclear;
+}
+
+/// The hand TCPs H<n> and hands G<n> of the demonstrations.
+std::vector<std::string> groupsOf(const Demonstration& demo) {
+  std::vector<std::string> groups;
+  for (const std::string& entity : poseEntities(demo)) {
+    if (!demo.scene.findObject(entity.substr(0, entity.find('.')))) groups.push_back(entity);
+  }
+  for (const auto& [hand, values] : demo.joints) groups.push_back(hand);
+  return groups;
+}
+
+/// The moving groups of a segment and the still ones; nullopt when some group is unclear.
+std::optional<std::pair<std::vector<std::string>, std::vector<std::string>>> movingGroups(
+    const std::vector<Demonstration>& demos, const SampleRanges& ranges,
+    const LearningOptions& options) {
+  std::vector<std::string> moving;
+  std::vector<std::string> still;
+  for (const std::string& group : groupsOf(demos.front())) {
+    const Motion motion = motionOf(demos, group, ranges, options);
+    if (motion == Motion::kUnclear) return std::nullopt;
+    (motion == Motion::kMoving ? moving : still).push_back(group);
+  }
+  if (moving.empty() && still.empty()) return std::nullopt;
+  return std::make_pair(moving, still);
+}
+
+// ---- checks --------------------------------------------------------------------------------
+
+void checkOptions(const LearningOptions& o) {
+  const bool ok = o.padding >= 0 && o.angle_padding_deg >= 0 && o.angle_padding_deg < 45 &&
+                  o.min_node_size >= 0 && o.min_node_angle_deg >= 0 && o.min_node_angle_deg < 45 &&
+                  o.workspace_margin >= 0 && o.max_workspace_ratio >= 0 && o.max_sweep_ratio >= 0 &&
+                  o.max_invariant_ratio >= 0 && o.max_per_arc >= 0 && o.max_per_node >= 0 &&
+                  o.max_axes_per_body >= 0 && o.duration_margin >= 0 && o.still_distance >= 0 &&
+                  o.still_angle_deg >= 0 && o.move_distance >= o.still_distance &&
+                  o.move_angle_deg >= o.still_angle_deg;
+  if (!ok) throw UsageError("learnStrategy: options out of range");
+}
+
+/// Every demonstration has the first one's entities, hands and sensors.
+void checkSameEntities(const std::vector<Demonstration>& demos) {
+  const Demonstration& first = demos.front();
+  const std::vector<std::string> entities = poseEntities(first);
+  for (const Demonstration& demo : demos) {
+    for (const std::string& entity : entities) {
+      if (!hasFrame(demo, entity)) {
+        refuse(demo, "the demonstration lacks an entity of " + first.name, "entity", entity);
+      }
+      if (bodyOf(demo, entity) != bodyOf(first, entity)) {
+        refuse(demo, "the entity is held differently than in " + first.name, "entity", entity);
+      }
+    }
+    for (const auto& [hand, values] : first.joints) {
+      if (!demo.joints.contains(hand)) {
+        refuse(demo, "the demonstration lacks a hand of " + first.name, "hand", hand);
+      }
+    }
+    for (const auto& [sensor, values] : first.forces) {
+      if (!demo.forces.contains(sensor)) {
+        refuse(demo, "the demonstration lacks a sensor of " + first.name, "sensor", sensor);
+      }
+    }
+  }
+}
+
+std::vector<std::string> nodeIds(std::size_t count) {
+  std::vector<std::string> ids{"start"};
+  for (std::size_t k = 1; k + 1 < count; ++k) ids.push_back("n" + std::to_string(k));
+  ids.push_back("end");
+  return ids;
+}
+
+}  // namespace
+
+LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
+                              const std::vector<std::vector<double>>& keyframes,
+                              const LearningOptions& options, const Termination& termination) {
+  if (demos.empty()) throw UsageError("learnStrategy: no demonstration");
+  if (keyframes.size() != demos.size()) {
+    throw UsageError("learnStrategy: one keyframe list per demonstration");
+  }
+  checkOptions(options);
+  const std::size_t count = keyframes.front().size();
+  for (std::size_t d = 0; d < demos.size(); ++d) checkKeyframes(demos[d], keyframes[d], count);
+  checkSameEntities(demos);
+
+  Learner learner{demos,
+                  options,
+                  termination,
+                  allCandidates(demos, options),
+                  recordedWorkspaceVolume(demos, options.workspace_margin),
+                  {}};
+  LearnedStrategy learned;
+  strategy::StrategyGraph& graph = learned.strategy;
+  graph.name = options.strategy_name;
+  graph.robot = options.robot;
+  graph.scene = options.scene;
+  const std::vector<std::string> ids = nodeIds(count);
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    learned.report.demos.push_back({demos[d].name, ids, keyframes[d]});
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    strategy::Node node;
+    node.id = ids[k];
+    if (k > 0 && k + 1 < count) {
+      ArcReport& report = learned.report.nodes.emplace_back(ArcReport{ids[k], ids[k], 0, 0, {}});
+      node.constraints =
+          learnConstraints(learner, nodeRanges(demos, keyframes, k), true, {}, report);
+    }
+    graph.nodes.push_back(std::move(node));
+  }
+  for (std::size_t k = 0; k + 1 < count; ++k) {
+    const SampleRanges ranges = segmentRanges(demos, keyframes, k);
+    strategy::Arc arc;
+    arc.from = ids[k];
+    arc.to = ids[k + 1];
+    arc.duration = durationOf(keyframes, k, options.duration_margin);
+    std::vector<std::string> still;
+    if (auto groups = movingGroups(demos, ranges, options)) {
+      arc.moving = groups->first;
+      still = groups->second;
+    }
+    ArcReport& report = learned.report.arcs.emplace_back(ArcReport{arc.from, arc.to, 0, 0, {}});
+    arc.constraints = learnConstraints(learner, ranges, false, still, report);
+    graph.arcs.push_back(std::move(arc));
+  }
+  strategy::checkStructure(graph);
+  learned.report.seconds = termination.elapsedSeconds();
+  return learned;
+}
+
+namespace {
+
+nlohmann::json arcJson(const ArcReport& arc) {
+  nlohmann::json constraints = nlohmann::json::array();
+  for (const KeptConstraint& c : arc.constraints) {
+    constraints.push_back({{"constraint", c.summary},
+                           {"volume", c.volume},
+                           {"workspace_ratio", c.workspace_ratio},
+                           {"sweep_ratio", c.sweep_ratio}});
+  }
+  return {{"from", arc.from},
+          {"to", arc.to},
+          {"candidates", arc.candidates},
+          {"kept", arc.kept},
+          {"constraints", constraints}};
+}
+
+}  // namespace
+
+std::string learnReportJson(const LearnReport& report) {
+  nlohmann::json demos = nlohmann::json::array();
+  for (const DemoNodes& demo : report.demos) {
+    demos.push_back({{"name", demo.name}, {"nodes", demo.nodes}, {"keyframes", demo.keyframes}});
+  }
+  nlohmann::json arcs = nlohmann::json::array();
+  for (const ArcReport& arc : report.arcs) arcs.push_back(arcJson(arc));
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const ArcReport& node : report.nodes) {
+    nlohmann::json entry = arcJson(node);
+    entry.erase("from");
+    entry.erase("to");
+    entry["node"] = node.from;
+    nodes.push_back(std::move(entry));
+  }
+  const nlohmann::json json = {{"format", "stratagem.learn-report/1"},
+                               {"demos", demos},
+                               {"arcs", arcs},
+                               {"nodes", nodes},
+                               {"seconds", report.seconds}};
+  return json.dump(2) + "\n";
+}
+
+}  // namespace stratagem::learning

@@ -1,0 +1,284 @@
+#include "stratagem/learning/strategy_learning.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "pour_demonstrations.h"
+#include "stratagem/constraints/frame_change.h"
+#include "stratagem/constraints/region_spec.h"
+#include "stratagem/core/error.h"
+#include "stratagem/core/pose.h"
+#include "stratagem/strategy/strategy_io.h"
+#include "temp_dir.h"
+
+namespace stratagem::learning {
+namespace {
+
+using strategy::RegionType;
+using test::Demos;
+using test::kDt;
+using test::minimumJerk;
+using test::pourDemos;
+using test::sceneObject;
+
+constraints::RegionShape shapeOf(RegionType type) {
+  switch (type) {
+    case RegionType::kBox:
+      return constraints::RegionShape::kBox;
+    case RegionType::kSphere:
+      return constraints::RegionShape::kSphere;
+    case RegionType::kCylinder:
+      return constraints::RegionShape::kCylinder;
+    case RegionType::kCone:
+      return constraints::RegionShape::kCone;
+  }
+  throw UsageError("unknown region type");
+}
+
+/// The constraints module's region of a written region (degrees to radians).
+std::shared_ptr<const constraints::Region> regionOf(const strategy::DomainConstraint& c,
+                                                    int dimension) {
+  constraints::RegionSpec spec;
+  spec.shape = shapeOf(c.region.type);
+  const double scale = c.region.box_in_degrees ? degToRad(1) : 1.0;
+  spec.min = Eigen::Map<const Eigen::VectorXd>(c.region.min.data(),
+                                               static_cast<Eigen::Index>(c.region.min.size())) *
+             scale;
+  spec.max = Eigen::Map<const Eigen::VectorXd>(c.region.max.data(),
+                                               static_cast<Eigen::Index>(c.region.max.size())) *
+             scale;
+  spec.radius = c.region.radius;
+  spec.z = c.region.z;
+  spec.half_angle = {degToRad(c.region.half_angle_deg.lo), degToRad(c.region.half_angle_deg.hi)};
+  return constraints::makeRegion(spec, c.quantity, dimension);
+}
+
+/// How many of the values (in the constraint's frame) lie outside its region.
+int outside(const strategy::DomainConstraint& c, const std::vector<Eigen::VectorXd>& values) {
+  const auto region = regionOf(c, static_cast<int>(values.front().size()));
+  const Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d offset = c.region.offset.toIsometry();
+  int count = 0;
+  for (const Eigen::VectorXd& v : values) {
+    Eigen::VectorXd in = v;
+    if (c.quantity == Quantity::kPosition) {
+      in = constraints::pointInRegion(frame, offset, v.head<3>()).value;
+    } else if (c.quantity != Quantity::kJoints) {
+      in = constraints::vectorInRegion(frame, offset, v.head<3>()).value;
+    }
+    if (!region->contains(in)) ++count;
+  }
+  return count;
+}
+
+std::size_t nearest(const std::vector<double>& times, double t) {
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (std::abs(times[i] - t) < std::abs(times[best] - t)) best = i;
+  }
+  return best;
+}
+
+/// Every constraint of the strategy holds on every training sample of its arc or node.
+void expectHoldsOnTraining(const strategy::StrategyGraph& graph, const Demos& demos) {
+  for (std::size_t d = 0; d < demos.demos.size(); ++d) {
+    const Demonstration& demo = demos.demos[d];
+    const std::vector<double>& keys = demos.keyframes[d];
+    for (std::size_t k = 0; k < graph.arcs.size(); ++k) {
+      for (const auto& c : graph.arcs[k].constraints) {
+        const auto values =
+            constrainedValues(demo, {c.object, c.quantity}, c.region.frame,
+                              nearest(demo.times, keys[k]), nearest(demo.times, keys[k + 1]));
+        EXPECT_EQ(outside(c, values), 0)
+            << demo.name << " arc " << k << " " << strategy::toShortString(c);
+      }
+    }
+    for (std::size_t k = 0; k < graph.nodes.size(); ++k) {
+      for (const auto& c : graph.nodes[k].constraints) {
+        const std::size_t i = nearest(demo.times, keys[k]);
+        const auto values = constrainedValues(demo, {c.object, c.quantity}, c.region.frame, i, i);
+        EXPECT_EQ(outside(c, values), 0)
+            << demo.name << " node " << k << " " << strategy::toShortString(c);
+      }
+    }
+  }
+}
+
+const strategy::DomainConstraint* find(const std::vector<strategy::DomainConstraint>& all,
+                                       const std::string& object, Quantity quantity) {
+  for (const auto& c : all) {
+    if (c.object == object && c.quantity == quantity) return &c;
+  }
+  return nullptr;
+}
+
+TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
+  const Demos demos = pourDemos(3);
+  const auto begin = std::chrono::steady_clock::now();
+  const LearnedStrategy learned = learnStrategy(demos.demos, demos.keyframes);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  std::cout << "learning 3 pour-like demonstrations: " << seconds << " s\n"
+            << strategy::strategyYaml(learned.strategy);
+  const strategy::StrategyGraph& graph = learned.strategy;
+  ASSERT_EQ(graph.nodes.size(), 6u);
+  EXPECT_EQ(graph.nodes.front().id, "start");
+  EXPECT_EQ(graph.nodes[1].id, "n1");
+  EXPECT_EQ(graph.nodes.back().id, "end");
+  ASSERT_EQ(graph.arcs.size(), 5u);
+  // 1. the cup is placed upright; only H2 moves.
+  const auto* cup_up = find(graph.arcs[0].constraints, "Cup", Quantity::kAxisZ);
+  ASSERT_NE(cup_up, nullptr);
+  EXPECT_EQ(cup_up->region.frame, "world");
+  EXPECT_EQ(cup_up->region.type, RegionType::kCone);
+  EXPECT_LT(cup_up->region.half_angle_deg.hi, 10.0);
+  EXPECT_EQ(graph.arcs[0].moving, std::vector<std::string>{"H2"});
+  // 2. the bottle upright while it is brought above the cup.
+  const auto* bottle_up = find(graph.arcs[1].constraints, "Bottle", Quantity::kAxisZ);
+  ASSERT_NE(bottle_up, nullptr);
+  EXPECT_EQ(bottle_up->region.frame, "world");
+  EXPECT_LT(bottle_up->region.half_angle_deg.hi, 10.0);
+  EXPECT_EQ(graph.arcs[1].moving, std::vector<std::string>{"H1"});
+  // 3. and 4. the opening in the cup opening's frame while tilting, not in the world.
+  for (const std::size_t k : {2u, 3u}) {
+    const auto* opening = find(graph.arcs[k].constraints, "Bottle.opening", Quantity::kPosition);
+    ASSERT_NE(opening, nullptr) << k;
+    EXPECT_EQ(opening->region.frame, "Cup.opening") << k;
+  }
+  // Durations cover the demonstrated ones.
+  for (std::size_t k = 0; k < graph.arcs.size(); ++k) {
+    for (const auto& keys : demos.keyframes) {
+      EXPECT_TRUE(graph.arcs[k].duration.contains(keys[k + 1] - keys[k])) << k;
+    }
+  }
+  expectHoldsOnTraining(graph, demos);
+}
+
+TEST(StrategyLearningTest, TheStrategyRoundTripsThroughTheReader) {
+  const Demos demos = pourDemos(2);
+  LearningOptions options;
+  options.strategy_name = "pour_learned";
+  const LearnedStrategy learned = learnStrategy(demos.demos, demos.keyframes, options);
+  test::TempDir dir;
+  const std::filesystem::path file = dir.path() / "learned.yaml";
+  strategy::writeStrategy(file, learned.strategy);
+  const strategy::StrategyGraph loaded = strategy::loadStrategy(file);
+  EXPECT_EQ(loaded.name, "pour_learned");
+  ASSERT_EQ(loaded.nodes.size(), learned.strategy.nodes.size());
+  ASSERT_EQ(loaded.arcs.size(), learned.strategy.arcs.size());
+  for (std::size_t k = 0; k < loaded.arcs.size(); ++k) {
+    ASSERT_EQ(loaded.arcs[k].constraints.size(), learned.strategy.arcs[k].constraints.size());
+    for (std::size_t c = 0; c < loaded.arcs[k].constraints.size(); ++c) {
+      EXPECT_EQ(loaded.arcs[k].constraints[c].region,
+                learned.strategy.arcs[k].constraints[c].region);
+    }
+    EXPECT_EQ(loaded.arcs[k].moving, learned.strategy.arcs[k].moving);
+  }
+  expectHoldsOnTraining(loaded, demos);
+}
+
+TEST(StrategyLearningTest, MoreDemonstrationsGiveLargerRegionsCoveringAll) {
+  const Demos one = pourDemos(1);
+  const Demos three = pourDemos(3);
+  const auto volume_of = [](const LearnedStrategy& learned) {
+    // The opening in the cup opening's frame while tilting.
+    const auto* c =
+        find(learned.strategy.arcs[2].constraints, "Bottle.opening", Quantity::kPosition);
+    EXPECT_NE(c, nullptr);
+    for (const auto& kept : learned.report.arcs[2].constraints) {
+      if (c && kept.summary == strategy::toShortString(*c)) return kept.volume;
+    }
+    return 0.0;
+  };
+  const LearnedStrategy learned = learnStrategy(three.demos, three.keyframes);
+  EXPECT_LT(volume_of(learnStrategy(one.demos, one.keyframes)), volume_of(learned));
+  expectHoldsOnTraining(learned.strategy, three);
+}
+
+TEST(StrategyLearningTest, AStillObjectGivesATightConstraintAndAFreeOneNone) {
+  // Two objects moved by hands H1 and H2 over two segments: the Lid stays 10 cm above the
+  // Box on the second segment while both move together; a Ball wanders at random throughout.
+  std::vector<Demonstration> demos;
+  std::vector<std::vector<double>> keyframes;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> wander(-0.3, 0.3);
+  for (int d = 0; d < 3; ++d) {
+    Demonstration demo;
+    demo.name = "still_" + std::to_string(d);
+    robot::SceneObject box = sceneObject("Box", 0.1, "");
+    robot::SceneObject lid = sceneObject("Lid", 0.02, "");
+    robot::SceneObject ball = sceneObject("Ball", 0.05, "");
+    demo.scene.objects = {box, lid, ball};
+    const Eigen::Vector3d start(0.2 * d, 0, 1);
+    Eigen::Vector3d ball_at(wander(rng), wander(rng), 1 + wander(rng));
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i * kDt;
+      demo.times.push_back(t);
+      const double u = minimumJerk(std::clamp(t - 2.0, 0.0, 2.0) / 2.0);
+      const Eigen::Vector3d box_at = start + u * Eigen::Vector3d(0.3, 0.2, 0);
+      const Eigen::Vector3d lid_at =
+          t < 2.0 ? start + Eigen::Vector3d(0.3 * minimumJerk(t / 2), 0.4, 0.3)
+                  : box_at + Eigen::Vector3d(0, 0, 0.1);
+      if (i % 10 == 0) ball_at = Eigen::Vector3d(wander(rng), wander(rng), 1 + wander(rng));
+      const Eigen::Quaterniond spin(Eigen::AngleAxisd(wander(rng) * 10, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(wander(rng) * 5, Eigen::Vector3d::UnitX()));
+      demo.poses["Box"].push_back({box_at, Eigen::Quaterniond::Identity()});
+      demo.poses["Lid"].push_back({lid_at, Eigen::Quaterniond::Identity()});
+      demo.poses["Ball"].push_back({ball_at, spin});
+    }
+    keyframes.push_back({0.0, 2.0, demo.times.back()});
+    demos.push_back(std::move(demo));
+  }
+  const LearnedStrategy learned = learnStrategy(demos, keyframes);
+  const auto& second = learned.strategy.arcs[1].constraints;
+  const auto* lid = find(second, "Lid.opening", Quantity::kPosition);
+  if (!lid) lid = find(second, "Lid", Quantity::kPosition);
+  ASSERT_NE(lid, nullptr) << strategy::strategyYaml(learned.strategy);
+  EXPECT_EQ(lid->region.frame, "Box.opening");
+  for (const auto& arc : learned.strategy.arcs) {
+    for (const auto& c : arc.constraints) {
+      EXPECT_NE(c.object.substr(0, 4), "Ball") << strategy::toShortString(c);
+    }
+  }
+}
+
+TEST(StrategyLearningTest, ReportsInTheLearnReportFormat) {
+  const Demos demos = pourDemos(2);
+  const LearnedStrategy learned = learnStrategy(demos.demos, demos.keyframes);
+  const nlohmann::json json = nlohmann::json::parse(learnReportJson(learned.report));
+  EXPECT_EQ(json["format"], "stratagem.learn-report/1");
+  ASSERT_EQ(json["demos"].size(), 2u);
+  EXPECT_EQ(json["demos"][0]["name"], "pour_1");
+  EXPECT_EQ(json["demos"][0]["nodes"][0], "start");
+  EXPECT_EQ(json["demos"][1]["keyframes"].size(), 6u);
+  ASSERT_EQ(json["arcs"].size(), 5u);
+  EXPECT_EQ(json["arcs"][2]["from"], "n2");
+  EXPECT_GT(json["arcs"][2]["candidates"].get<int>(), 0);
+  EXPECT_EQ(json["arcs"][2]["kept"].get<std::size_t>(),
+            learned.strategy.arcs[2].constraints.size());
+}
+
+TEST(StrategyLearningTest, RefusesKeyframesThatDoNotFit) {
+  Demos demos = pourDemos(2);
+  auto wrong = demos.keyframes;
+  wrong[1].pop_back();
+  EXPECT_THROW(learnStrategy(demos.demos, wrong), InputError);
+  wrong = demos.keyframes;
+  std::swap(wrong[0][1], wrong[0][2]);
+  EXPECT_THROW(learnStrategy(demos.demos, wrong), InputError);
+  wrong = demos.keyframes;
+  wrong[0].back() += 1.0;
+  EXPECT_THROW(learnStrategy(demos.demos, wrong), InputError);
+  EXPECT_THROW(learnStrategy({}, {}), UsageError);
+  Demos other = pourDemos(2);
+  other.demos[1].scene.objects.pop_back();  // no Bottle
+  other.demos[1].poses.erase("H1");
+  EXPECT_THROW(learnStrategy(other.demos, other.keyframes), InputError);
+}
+
+}  // namespace
+}  // namespace stratagem::learning
