@@ -1,0 +1,164 @@
+// `stratagem demo-gen`: synthetic human-like demonstrations of a strategy, with their truth.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "cli_output.h"
+#include "commands.h"
+#include "stratagem/core/error.h"
+#include "stratagem/demos/demo_generator.h"
+#include "stratagem/learning/demonstration.h"
+
+namespace stratagem::cli {
+namespace {
+
+/// Options of `stratagem demo-gen`.
+struct DemoGenCommandOptions {
+  std::filesystem::path strategy;
+  std::optional<std::filesystem::path> robot;
+  std::optional<std::filesystem::path> scene;
+  std::vector<std::filesystem::path> package_paths;
+  std::filesystem::path output;
+  std::optional<std::string> name;
+  demos::DemoGenOptions generator;
+};
+
+/// The one-line progress display on a terminal (stderr); a line per demonstration otherwise.
+void showProgress(const demos::DemoProgress& p) {
+  const std::string text = fmt::format("demonstration {}/{} (attempt {}) {:.1f} s", p.demo + 1,
+                                       p.count, p.attempt + 1, p.elapsed_s);
+  if (isatty(STDERR_FILENO) != 0) {
+    std::cerr << "\r" << text << "   " << std::flush;
+  } else {
+    std::cerr << text << "\n";
+  }
+}
+
+void clearProgress() {
+  if (isatty(STDERR_FILENO) != 0) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+}
+
+/// Bad option values are bad input (exit 2), not misuse.
+void checkOptions(const DemoGenCommandOptions& options) {
+  if (options.generator.count < 1)
+    throw InputError({}, "must be at least 1", "--n", std::to_string(options.generator.count));
+  try {
+    demos::checkDemoGenOptions(options.generator);
+  } catch (const UsageError& e) {
+    throw InputError({}, e.what(), "demo-gen options");
+  }
+}
+
+int runDemoGen(DemoGenCommandOptions options) {
+  checkOptions(options);
+  const StrategyFiles files =
+      loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
+  options.generator.name = options.name.value_or(files.loaded.name);
+  if (options.generator.name.empty()) options.generator.name = "demo";
+  std::error_code error;
+  std::filesystem::create_directories(options.output, error);
+  if (error) throw InputError({options.output.string()}, "cannot create the output folder");
+
+  const auto began = std::chrono::steady_clock::now();
+  const std::vector<learning::Demonstration> made = demos::generateDemonstrations(
+      files.robot, files.scene, files.expanded, options.generator, showProgress);
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - began;
+  clearProgress();
+  double seconds = 0;
+  std::size_t samples = 0;
+  for (const auto& demo : made) {
+    learning::writeDemonstration(options.output, demo);
+    seconds += demo.times.back();
+    samples += demo.times.size();
+  }
+  const int missing = options.generator.count - static_cast<int>(made.size());
+  if (made.empty()) {
+    std::cout << fmt::format("no demonstration of {} could be planned ({} attempts each)\n",
+                             files.loaded.name, options.generator.attempts);
+    return kExitNegative;
+  }
+  std::cout << fmt::format(
+      "{} demonstration(s) of {} in {:.1f} s -> {}/{}_*.csv (+ .yaml): {:.1f} s of motion on "
+      "average, {} samples, {} keyframes each{}\n",
+      made.size(), files.loaded.name, elapsed.count(), options.output.string(),
+      options.generator.name, seconds / static_cast<double>(made.size()), samples,
+      made.front().keyframes->size(),
+      missing > 0 ? fmt::format("; {} could not be planned", missing) : "");
+  return kExitOk;
+}
+
+RegisteredCommand addDemoGen(CLI::App& app) {
+  auto options = std::make_shared<DemoGenCommandOptions>();
+  auto* cmd = app.add_subcommand(
+      "demo-gen", "Generate synthetic human-like demonstrations of a strategy, with keyframes");
+  cmd->footer(
+      "Per demonstration: the scene's fixed objects (not the table they stand on) are moved by\n"
+      "up to --jitter in x and y and --yaw about the vertical; the strategy is planned there\n"
+      "(--planner, seed derived from --seed and the index; another placement and seed when it\n"
+      "fails), the path shortened and re-timed like a person's motion: minimum-jerk along the\n"
+      "path between consecutive nodes (speed zero at the nodes), durations time-warped, a pause\n"
+      "at each inner node, sampled at --rate. Recorded with noise: world poses of the TCPs H<n>\n"
+      "and of every scene object, hand joints G<n>, sensor forces F<n> (noise only: no contact\n"
+      "model). Writes DIR/NAME_01.csv + .yaml ... (FORMATS.md: scene inline, true `keyframes`:\n"
+      "the node times). Same seed, same files (when every plan is found well within --budget).\n"
+      "Exit 0 when some demonstration was made, 1 when none could be planned, 2 on bad input.\n\n"
+      "Examples:\n"
+      "  stratagem demo-gen data/strategies/pour_in.yaml --scene data/scenes/kitchen_demo.yaml "
+      "--n 10 --seed 1 -o demos/\n"
+      "  stratagem demo-gen data/strategies/d2_1_slide.yaml --n 3 --jitter 0 -o slide/");
+  cmd->add_option("STRATEGY", options->strategy, "Strategy YAML file")->required();
+  cmd->add_option("-o,--output", options->output, "Folder to write the demonstrations to")
+      ->required();
+  cmd->add_option("--robot", options->robot, "Robot setup YAML (default: the strategy's)");
+  cmd->add_option("--scene", options->scene, "Scene YAML (default: the strategy's)");
+  auto& g = options->generator;
+  cmd->add_option("--n", g.count, "Number of demonstrations")->capture_default_str();
+  cmd->add_option("--seed", g.seed, "Random seed (same seed, same demonstrations)")
+      ->capture_default_str();
+  cmd->add_option("--name", options->name,
+                  "File stem NAME of NAME_01... (default: the strategy's)");
+  cmd->add_option("--jitter", g.placement_jitter_m, "Most a fixed object moves in x and y, m")
+      ->capture_default_str();
+  cmd->add_option("--yaw", g.placement_yaw_deg, "Most a fixed object turns about z, degrees")
+      ->capture_default_str();
+  cmd->add_option("--rate", g.timing.sample_rate_hz, "Samples per second")->capture_default_str();
+  cmd->add_option("--pause-min", g.timing.pause_min_s, "Shortest pause at a node, s")
+      ->capture_default_str();
+  cmd->add_option("--pause-max", g.timing.pause_max_s, "Longest pause at a node, s")
+      ->capture_default_str();
+  cmd->add_option("--warp-min", g.timing.warp_min, "Smallest time-warp factor of a segment")
+      ->capture_default_str();
+  cmd->add_option("--warp-max", g.timing.warp_max, "Largest time-warp factor of a segment")
+      ->capture_default_str();
+  cmd->add_option("--speed", g.timing.peak_speed_fraction,
+                  "Peak joint speed of a natural segment, fraction of the URDF limits")
+      ->capture_default_str();
+  cmd->add_option("--position-noise", g.noise.position_m, "Position noise (std. dev.), m")
+      ->capture_default_str();
+  cmd->add_option("--angle-noise", g.noise.angle_deg, "Rotation noise (std. dev.), degrees")
+      ->capture_default_str();
+  cmd->add_option("--joint-noise", g.noise.joint_rad, "Hand joint noise (std. dev.), rad")
+      ->capture_default_str();
+  cmd->add_option("--force-noise", g.noise.force_n, "Force noise (std. dev.), N")
+      ->capture_default_str();
+  cmd->add_option("--planner", g.planner, "tdcsp-birrt | tdcsp-rrt | birrt | ompl-projected")
+      ->capture_default_str();
+  cmd->add_option("--budget", g.budget_s, "Planning time budget of one attempt, seconds")
+      ->capture_default_str();
+  cmd->add_option("--attempts", g.attempts, "Placements and plans tried per demonstration")
+      ->capture_default_str();
+  cmd->add_flag("!--no-shortcut", g.shortcut, "Keep the planned path as it is");
+  addPlannerParameters(cmd, g.parameters);
+  cmd->add_option("--package-path", options->package_paths,
+                  "Folder where package://NAME/... resolves as FOLDER/NAME/... (repeatable)");
+  return {cmd, [options] { return runDemoGen(*options); }};
+}
+
+const CommandRegistration kDemoGen{20, addDemoGen};
+
+}  // namespace
+}  // namespace stratagem::cli
