@@ -1,0 +1,98 @@
+// `stratagem learn` end to end: the strategy and report files, the summary, bad input.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "cli_test.h"
+#include "pour_demonstrations.h"
+#include "stratagem/learning/demonstration.h"
+
+namespace stratagem::test {
+namespace {
+
+const std::string kData = std::string(STRATAGEM_SOURCE_DIR) + "/data/";
+
+/// Writes `count` pour-like demonstrations (true keyframes in their YAML) and returns their CSV
+/// paths, quoted and joined by spaces.
+std::string writeDemos(const TempDir& dir, int count) {
+  std::string args;
+  for (const learning::Demonstration& demo : pourDemos(count).demos)
+    args += " '" + learning::writeDemonstration(dir.path(), demo).string() + "'";
+  return args;
+}
+
+std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(LearnCliTest, WritesAStrategyThatPlanAcceptsAndTheReport) {
+  TempDir dir;
+  const auto strategy = dir.path() / "pour.yaml";
+  const auto report = dir.path() / "pour.json";
+  const RunResult run =
+      runStratagem("learn" + writeDemos(dir, 3) + " --true-keyframes -o '" + strategy.string() +
+                   "' --report '" + report.string() + "' --robot '" + kData +
+                   "robots/bimanual_lwr.yaml' --scene '" + kData + "scenes/kitchen.yaml'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("learning from 3 demonstrations"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("6 nodes, 5 arcs"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("n2 -> n3: "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("Bottle.opening position"), std::string::npos) << run.out;
+  const nlohmann::json json = nlohmann::json::parse(readText(report));
+  EXPECT_EQ(json["format"], "stratagem.learn-report/1");
+  EXPECT_EQ(json["demos"].size(), 3u);
+  EXPECT_EQ(json["arcs"].size(), 5u);
+  EXPECT_NE(readText(strategy).find("Cup.opening"), std::string::npos);
+  // `plan` reads it with its robot and scene defaults: it plans or finds no plan, never bad input.
+  const RunResult plan = runStratagem("plan '" + strategy.string() + "' --budget 1 -o '" +
+                                      (dir.path() / "pour.trajectory.json").string() + "'");
+  EXPECT_NE(plan.exit_code, 2) << plan.err;
+  EXPECT_EQ(plan.err.find("error"), std::string::npos) << plan.err;
+}
+
+TEST(LearnCliTest, FindsTheKeyframesWithASegmenterModel) {
+  TempDir dir;
+  const std::string demos = writeDemos(dir, 3);
+  const auto model = dir.path() / "segmenter.json";
+  ASSERT_EQ(runStratagem("learn-segmenter" + demos + " -o '" + model.string() + "'").exit_code, 0);
+  const auto report = dir.path() / "pour.json";
+  const RunResult run =
+      runStratagem("learn" + demos + " --segmenter '" + model.string() + "' -o '" +
+                   (dir.path() / "pour.yaml").string() + "' --report '" + report.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("(segmenter)"), std::string::npos) << run.err;
+  const nlohmann::json json = nlohmann::json::parse(readText(report));
+  ASSERT_EQ(json["demos"].size(), 3u);
+  const std::size_t nodes = json["demos"][0]["keyframes"].size();
+  EXPECT_GE(nodes, 2u);
+  for (const auto& demo : json["demos"]) EXPECT_EQ(demo["keyframes"].size(), nodes);
+  EXPECT_EQ(json["arcs"].size(), nodes - 1);
+}
+
+TEST(LearnCliTest, RefusesDemonstrationsWithoutKeyframesForTrueKeyframes) {
+  TempDir dir;
+  learning::Demonstration demo = pourDemos(1).demos.front();
+  demo.keyframes.reset();
+  const auto csv = learning::writeDemonstration(dir.path(), demo);
+  const RunResult run = runStratagem("learn '" + csv.string() + "' --true-keyframes -o '" +
+                                     (dir.path() / "out.yaml").string() + "'");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("keyframes"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("pour_1.yaml"), std::string::npos) << run.err;
+}
+
+TEST(LearnCliTest, RefusesAMissingDemonstration) {
+  TempDir dir;
+  const RunResult run = runStratagem("learn '" + (dir.path() / "none.csv").string() + "' -o '" +
+                                     (dir.path() / "out.yaml").string() + "'");
+  EXPECT_EQ(run.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace stratagem::test
