@@ -1,0 +1,222 @@
+// `stratagem learn-eval`: learning scored against a known truth (demos/learn_eval.h).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli_output.h"
+#include "commands.h"
+#include "stratagem/core/error.h"
+#include "stratagem/demos/learn_eval.h"
+#include "stratagem/learning/segmenter.h"
+#include "stratagem/robot/scene.h"
+
+namespace stratagem::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// Options of `stratagem learn-eval`.
+struct LearnEvalCommandOptions {
+  std::filesystem::path strategy;
+  std::optional<std::filesystem::path> robot;
+  std::optional<std::filesystem::path> scene;
+  std::optional<std::filesystem::path> plan_scene;
+  std::vector<std::filesystem::path> package_paths;
+  std::filesystem::path segmenter =
+      std::filesystem::path(STRATAGEM_DATA_DIR) / "models" / "segmenter.json";
+  std::optional<std::filesystem::path> json;
+  demos::LearnEvalOptions eval;
+};
+
+void showProgress(const demos::LearnEvalProgress& p) {
+  const std::string who = p.train > 0 ? fmt::format(" (n = {})", p.train) : "";
+  const std::string text =
+      fmt::format("{}{} {}/{} {:.1f} s", p.stage, who, p.step + 1, p.steps, p.elapsed_s);
+  if (isatty(STDERR_FILENO) != 0) {
+    std::cerr << "\r" << text << "          " << std::flush;
+  } else {
+    std::cerr << text << "\n";
+  }
+}
+
+void clearProgress() {
+  if (isatty(STDERR_FILENO) != 0) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+}
+
+/// Bad option values are bad input (exit 2), not misuse.
+void checkOptions(const LearnEvalCommandOptions& options) {
+  try {
+    demos::checkLearnEvalOptions(options.eval);
+  } catch (const UsageError& e) {
+    throw InputError({}, e.what(), "learn-eval options");
+  }
+}
+
+std::string share(int part, int whole) {
+  return whole > 0 ? fmt::format("{}/{}", part, whole) : "-";
+}
+
+void printTable(const demos::LearnEvalResult& result, const std::string& name) {
+  std::cout << fmt::format("learn-eval {}: {} demonstrations generated in {:.1f} s, {} held out\n",
+                           name, result.generated, result.generation_s, result.held_out);
+  std::cout << fmt::format("{:>5} {:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "demos",
+                           "nodes", "F1", "timing_s", "IoU", "matched", "vol_ratio", "coverage",
+                           "plan_ok", "learn_s");
+  for (const demos::LearnEvalRow& row : result.rows) {
+    std::cout << fmt::format(
+        "{:>5} {:>7} {:>6.3f} {:>9.3f} {:>9.3f} {:>9} {:>9.3g} {:>9.3f} {:>9} {:>9.2f}\n",
+        row.train, fmt::format("{}/{}", row.nodes, row.true_nodes), row.keyframes.f1,
+        row.timing_error_s, row.mean_iou, share(row.matched, static_cast<int>(row.matches.size())),
+        row.volume_ratio, row.coverage, share(row.satisfied, row.scenes), row.learning_s);
+  }
+  for (const demos::LearnEvalRow& row : result.rows)
+    if (!row.plan_note.empty()) std::cout << fmt::format("n = {}: {}\n", row.train, row.plan_note);
+}
+
+Json matchJson(const demos::ConstraintMatch& match) {
+  Json json{{"where", match.where}, {"truth", match.truth}};
+  if (match.learned.empty()) {
+    json["learned"] = nullptr;
+    return json;
+  }
+  json["learned"] = match.learned;
+  json["iou"] = match.overlap.iou;
+  json["volume_ratio"] = match.overlap.volume_ratio;
+  json["learned_volume"] = match.overlap.learned_volume;
+  json["true_volume"] = match.overlap.true_volume;
+  return json;
+}
+
+Json rowJson(const demos::LearnEvalRow& row) {
+  Json matches = Json::array();
+  for (const demos::ConstraintMatch& match : row.matches) matches.push_back(matchJson(match));
+  return Json{{"train", row.train},
+              {"nodes", row.nodes},
+              {"true_nodes", row.true_nodes},
+              {"keyframes",
+               {{"f1", row.keyframes.f1},
+                {"precision", row.keyframes.precision},
+                {"recall", row.keyframes.recall},
+                {"matched", row.keyframes.matched},
+                {"detected", row.detected},
+                {"true", row.true_keyframes},
+                {"timing_error_s", row.timing_error_s}}},
+              {"regions",
+               {{"matched", row.matched},
+                {"true_constraints", row.matches.size()},
+                {"mean_iou", row.mean_iou},
+                {"volume_ratio", row.volume_ratio},
+                {"constraints", matches}}},
+              {"coverage",
+               {{"share", row.coverage},
+                {"samples", row.coverage_samples},
+                {"inside", row.coverage_inside},
+                {"skipped_demos", row.coverage_skipped}}},
+              {"planning",
+               {{"scenes", row.scenes},
+                {"planned", row.planned},
+                {"satisfied", row.satisfied},
+                {"note", row.plan_note}}},
+              {"learning_s", row.learning_s}};
+}
+
+void writeJson(const demos::LearnEvalResult& result, const LearnEvalCommandOptions& options,
+               const std::string& name) {
+  Json rows = Json::array();
+  for (const demos::LearnEvalRow& row : result.rows) rows.push_back(rowJson(row));
+  const Json json{{"format", "stratagem.learn-eval/1"},
+                  {"strategy", name},
+                  {"seed", options.eval.seed},
+                  {"generated", result.generated},
+                  {"held_out", result.held_out},
+                  {"generation_s", result.generation_s},
+                  {"rows", rows}};
+  std::ofstream out(*options.json);
+  out << json.dump(2) << "\n";
+  if (!out) throw InputError({options.json->string()}, "cannot write the JSON file");
+}
+
+robot::Scene planSceneOf(const LearnEvalCommandOptions& options, const StrategyFiles& files) {
+  if (!options.plan_scene && files.loaded.scene.empty())
+    throw InputError({options.strategy.string()}, "the strategy names no scene to plan in",
+                     "--plan-scene");
+  robot::Scene scene = robot::loadScene(options.plan_scene.value_or(files.loaded.scene));
+  robot::validateScene(scene, files.robot);
+  return scene;
+}
+
+int runLearnEval(const LearnEvalCommandOptions& options) {
+  checkOptions(options);
+  const StrategyFiles files =
+      loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
+  const robot::Scene plan_scene = planSceneOf(options, files);
+  const learning::SegmenterModel segmenter = learning::loadSegmenter(options.segmenter);
+  const demos::LearnEvalResult result = demos::evaluateLearning(
+      files.expanded, files.robot, files.scene, plan_scene, segmenter, options.eval, showProgress);
+  clearProgress();
+  printTable(result, files.loaded.name);
+  if (options.json) writeJson(result, options, files.loaded.name);
+  return kExitOk;
+}
+
+RegisteredCommand addLearnEval(CLI::App& app) {
+  auto options = std::make_shared<LearnEvalCommandOptions>();
+  auto* cmd = app.add_subcommand(
+      "learn-eval", "Learn a known strategy from its generated demonstrations and score it");
+  cmd->footer(
+      "Generates max(--train) + --held-out demonstrations of TRUE_STRATEGY in --scene (as\n"
+      "demo-gen does), then for each training count n: aligns the first n with the segmenter\n"
+      "(their keyframes withheld), learns a strategy, and scores it: keyframe F1 within\n"
+      "--margin and the mean timing error of the matched node times; per true constraint the\n"
+      "Monte Carlo IoU and volume ratio of the learned constraint of the same object and\n"
+      "quantity on the same arc (node), arcs matched by order when the node counts agree\n"
+      "(matched = true constraints with a learned match); the share of the held-out\n"
+      "demonstrations' samples inside the learned constraints (coverage); the share of --scenes\n"
+      "placements of --plan-scene in which the learned strategy plans and the plan satisfies\n"
+      "the TRUE strategy (plan_ok, as `check`); the alignment and learning time.\n"
+      "Exit 0 when evaluated, 2 on bad input.\n\n"
+      "Example:\n"
+      "  stratagem learn-eval data/strategies/pour_in.yaml --scene data/scenes/kitchen_demo.yaml "
+      "--plan-scene data/scenes/kitchen.yaml --train 1,3,10 --json eval.json");
+  cmd->add_option("TRUE_STRATEGY", options->strategy, "The true strategy YAML")->required();
+  cmd->add_option("--robot", options->robot, "Robot setup YAML (default: the strategy's)");
+  cmd->add_option("--scene", options->scene,
+                  "Scene of the demonstrations (default: the strategy's)");
+  cmd->add_option("--plan-scene", options->plan_scene,
+                  "Scene the new scenes are placed from (default: the strategy's)");
+  auto& e = options->eval;
+  cmd->add_option("--train", e.train_counts, "Training counts, e.g. 1,3,10")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--held-out", e.held_out, "Demonstrations kept back for coverage")
+      ->capture_default_str();
+  cmd->add_option("--scenes", e.new_scenes, "New scenes to plan the learned strategy in")
+      ->capture_default_str();
+  cmd->add_option("--seed", e.seed, "Random seed (demonstrations, scenes)")->capture_default_str();
+  cmd->add_option("--budget", e.budget_s, "Planning budget per new scene, seconds")
+      ->capture_default_str();
+  cmd->add_option("--demo-budget", e.generator.budget_s,
+                  "Planning budget per demonstration attempt, seconds")
+      ->capture_default_str();
+  cmd->add_option("--margin", e.keyframe_margin_s, "Keyframe match margin, seconds")
+      ->capture_default_str();
+  cmd->add_option("--iou-samples", e.overlap.samples, "Monte Carlo samples per IoU")
+      ->capture_default_str();
+  cmd->add_option("--planner", e.planner, "Planner of the new scenes")->capture_default_str();
+  cmd->add_option("--segmenter", options->segmenter, "Segmenter model JSON")->capture_default_str();
+  cmd->add_option("--json", options->json, "Write stratagem.learn-eval/1 JSON here");
+  addPlannerParameters(cmd, e.parameters);
+  cmd->add_option("--package-path", options->package_paths,
+                  "Folder where package://NAME/... resolves as FOLDER/NAME/... (repeatable)");
+  return {cmd, [options] { return runLearnEval(*options); }};
+}
+
+const CommandRegistration kLearnEval{40, addLearnEval};
+
+}  // namespace
+}  // namespace stratagem::cli

@@ -1,0 +1,131 @@
+#pragma once
+/// @file The evaluation of learning on demonstrations with a known truth (`stratagem
+/// learn-eval`): demonstrations of a true strategy are generated, a strategy is learned from
+/// the first n of them with their keyframes withheld (aligned by the segmenter, learned by
+/// learnStrategy), and the learned strategy is scored against the truth.
+///
+/// Scores per training count n:
+/// - keyframes: the aligned node times of the n training demonstrations against their true
+///   keyframes (keyframeAccuracy within LearnEvalOptions::keyframe_margin_s), pooled over the
+///   demonstrations: F1 from the summed matches, the mean timing error over every pair;
+/// - regions: when the learned chain has the true strategy's node count, true arc k is
+///   matched to learned arc k and true node i to learned node i; each true constraint to the
+///   learned constraint of its arc (node) with the same object and quantity and the largest
+///   IoU (regionOverlap, frames resolved in the first training demonstration at the middle of
+///   the arc's true segment or at the node's true time). A true constraint with no such
+///   learned one, or any when the node counts differ, is unmatched;
+/// - coverage: each held-out demonstration aligned to the learned node count (its keyframes
+///   withheld), demonstrationCoverage pooled over them;
+/// - planning: in `new_scenes` placements of the plan scene (placedScene with the robot check)
+///   the learned strategy is planned (planStrategy from the scene's start configuration) and,
+///   when the node counts agree, the plan is validated against the TRUE strategy with learned
+///   node i's time as true node i's (as `stratagem check` does);
+/// - the wall-clock time of alignment and learning.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stratagem/demos/demo_generator.h"
+#include "stratagem/learning/learning_metrics.h"
+#include "stratagem/learning/segmenter.h"
+#include "stratagem/learning/strategy_learning.h"
+#include "stratagem/robot/robot_model.h"
+#include "stratagem/robot/scene.h"
+#include "stratagem/strategy/strategy_graph.h"
+
+namespace stratagem::demos {
+
+/// How evaluateLearning evaluates.
+struct LearnEvalOptions {
+  std::vector<int> train_counts{1, 3, 10};         ///< demonstrations learned from, each >= 1
+  int held_out = 5;                                ///< demonstrations kept back for coverage, >= 0
+  int new_scenes = 5;                              ///< plan scenes tried, >= 0
+  std::uint64_t seed = 1;                          ///< of the demonstrations and the new scenes
+  double budget_s = 20;                            ///< planning budget of one new scene, s (> 0)
+  double keyframe_margin_s = 0.2;                  ///< a node time matches within this, s (> 0)
+  double scene_jitter_m = 0.05;                    ///< placedScene jitter of the new scenes, >= 0
+  double scene_yaw_deg = kDefaultPlacementYawDeg;  ///< and its yaw, >= 0
+  /// The demonstrations (count and seed are set from the options above).
+  DemoGenOptions generator;
+  learning::LearningOptions learning;      ///< how the strategy is learned
+  learning::OverlapOptions overlap;        ///< Monte Carlo IoU samples and seed
+  std::string planner = "tdcsp-birrt";     ///< planner of the new scenes
+  planning::PlannerParameters parameters;  ///< its parameters (the seed varies per scene)
+};
+
+/// Throws UsageError naming the option when one is out of range.
+void checkLearnEvalOptions(const LearnEvalOptions& options);
+
+/// A true constraint and the learned one matched to it.
+struct ConstraintMatch {
+  std::string where;    ///< "arc FROM -> TO" or "node ID" of the true strategy
+  std::string truth;    ///< the true constraint, short form
+  std::string learned;  ///< the matched learned constraint, short form; empty when unmatched
+  learning::RegionOverlap overlap;  ///< when matched
+};
+
+/// The scores of one training count.
+struct LearnEvalRow {
+  int train = 0;                         ///< demonstrations learned from
+  int nodes = 0;                         ///< nodes of the learned chain
+  int true_nodes = 0;                    ///< nodes of the true strategy
+  int detected = 0;                      ///< aligned node times of the training demonstrations
+  int true_keyframes = 0;                ///< their true keyframes
+  learning::KeyframeScore keyframes;     ///< pooled over the training demonstrations
+  double timing_error_s = 0;             ///< mean |aligned - true| of the matched node times
+  std::vector<ConstraintMatch> matches;  ///< one per true constraint, in the strategy's order
+  int matched = 0;                       ///< true constraints with a learned match
+  double mean_iou = 0;                   ///< over the matched ones (0 when none)
+  double volume_ratio = 0;   ///< geometric mean of learned / true volume over the matched ones
+  int coverage_samples = 0;  ///< held-out samples tested
+  int coverage_inside = 0;   ///< of those, inside the learned constraints
+  double coverage = 1.0;     ///< inside / samples (1 when nothing was tested)
+  int coverage_skipped = 0;  ///< held-out demonstrations too short for the learned nodes
+  int scenes = 0;            ///< new scenes tried
+  int planned = 0;           ///< of those, scenes where the learned strategy was planned
+  int satisfied = 0;         ///< of those, plans that satisfy the true strategy
+  double learning_s = 0;     ///< alignment and learning, wall-clock seconds
+  /// Why the first new scene failed, when it did by bad input or the true strategy (else
+  /// empty; a plan not found in the budget leaves no note).
+  std::string plan_note;
+  strategy::StrategyGraph learned;  ///< the learned strategy
+};
+
+/// What evaluateLearning found.
+struct LearnEvalResult {
+  int generated = 0;               ///< demonstrations generated (some may have failed)
+  int held_out = 0;                ///< of those, kept back for coverage
+  double generation_s = 0;         ///< wall-clock time of generating them
+  std::vector<LearnEvalRow> rows;  ///< per training count, in the options' order
+};
+
+/// Where evaluateLearning is, for a progress display.
+struct LearnEvalProgress {
+  std::string stage;     ///< "generating", "learning", "scoring", "planning"
+  int train = 0;         ///< the training count being evaluated (0 while generating)
+  int step = 0;          ///< 0-based step within the stage (demonstration, scene)
+  int steps = 0;         ///< steps of the stage
+  double elapsed_s = 0;  ///< since evaluateLearning began
+};
+
+/// Called at every step (may be empty).
+using LearnEvalCallback = std::function<void(const LearnEvalProgress&)>;
+
+/// Evaluates learning of `truth` (expanded) as the file comment says: demonstrations in
+/// `demo_scene`, new scenes made from `plan_scene`, the segmenter `segmenter` aligning them.
+/// The demonstrations generated are max(train_counts) + held_out; training takes the first n
+/// of those that could be planned, coverage the last held_out (fewer when not enough were
+/// generated). Throws UsageError for options out of range, InputError as the generator, the
+/// learner and the validator do, and when fewer demonstrations than the largest training count
+/// could be generated.
+LearnEvalResult evaluateLearning(const strategy::StrategyGraph& truth,
+                                 const robot::RobotModel& robot, const robot::Scene& demo_scene,
+                                 const robot::Scene& plan_scene,
+                                 const learning::SegmenterModel& segmenter,
+                                 const LearnEvalOptions& options,
+                                 const LearnEvalCallback& progress = {});
+
+}  // namespace stratagem::demos

@@ -1,0 +1,294 @@
+#include "stratagem/demos/learn_eval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <utility>
+
+#include "stratagem/core/error.h"
+#include "stratagem/core/rng.h"
+#include "stratagem/demos/placement.h"
+#include "stratagem/learning/alignment.h"
+#include "stratagem/planning/strategy_planner.h"
+#include "stratagem/validation/trajectory.h"
+#include "stratagem/validation/validator.h"
+
+namespace stratagem::demos {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using learning::Demonstration;
+
+double secondsSince(Clock::time_point began) {
+  return std::chrono::duration<double>(Clock::now() - began).count();
+}
+
+/// The evaluation's state shared by its steps.
+struct Context {
+  const strategy::StrategyGraph& truth;
+  const robot::RobotModel& robot;
+  const learning::SegmenterModel& segmenter;
+  const LearnEvalOptions& options;
+  const LearnEvalCallback& progress;
+  Clock::time_point began;
+
+  void report(const std::string& stage, int train, int step, int steps) const {
+    if (progress) progress({stage, train, step, steps, secondsSince(began)});
+  }
+};
+
+std::vector<Demonstration> withoutKeyframes(std::vector<Demonstration> demos) {
+  for (Demonstration& demo : demos) demo.keyframes.reset();
+  return demos;
+}
+
+/// The aligned node times against the true keyframes, pooled over the demonstrations.
+void scoreKeyframes(const std::vector<Demonstration>& train,
+                    const std::vector<std::vector<double>>& aligned, double margin,
+                    LearnEvalRow& row) {
+  double total_error = 0;
+  for (std::size_t d = 0; d < train.size(); ++d) {
+    const std::vector<double>& truth = *train[d].keyframes;
+    const learning::KeyframeAccuracy accuracy =
+        learning::keyframeAccuracy(aligned[d], truth, margin);
+    row.detected += static_cast<int>(aligned[d].size());
+    row.true_keyframes += static_cast<int>(truth.size());
+    row.keyframes.matched += accuracy.score.matched;
+    total_error += accuracy.mean_timing_error_seconds * accuracy.score.matched;
+  }
+  const int matched = row.keyframes.matched;
+  row.keyframes.precision = row.detected > 0 ? matched / static_cast<double>(row.detected) : 1.0;
+  row.keyframes.recall =
+      row.true_keyframes > 0 ? matched / static_cast<double>(row.true_keyframes) : 1.0;
+  const double sum = row.keyframes.precision + row.keyframes.recall;
+  row.keyframes.f1 = sum > 0 ? 2 * row.keyframes.precision * row.keyframes.recall / sum : 0.0;
+  row.timing_error_s = matched > 0 ? total_error / matched : 0.0;
+}
+
+/// The learned constraint among `candidates` with the object and quantity of `truth` that
+/// overlaps it most, compared in `demo` at `time`.
+ConstraintMatch bestMatch(const strategy::DomainConstraint& truth,
+                          const std::vector<strategy::DomainConstraint>* candidates,
+                          const Demonstration& demo, double time,
+                          const learning::OverlapOptions& options, std::string where) {
+  ConstraintMatch match{std::move(where), strategy::toShortString(truth), {}, {}};
+  if (candidates == nullptr) return match;
+  for (const strategy::DomainConstraint& learned : *candidates) {
+    if (learned.object != truth.object || learned.quantity != truth.quantity) continue;
+    learning::RegionOverlap overlap;
+    try {
+      overlap = learning::regionOverlap(learned, truth, demo, time, options);
+    } catch (const InputError&) {
+      continue;  // a frame the demonstration does not have: not comparable
+    }
+    if (match.learned.empty() || overlap.iou > match.overlap.iou) {
+      match.learned = strategy::toShortString(learned);
+      match.overlap = overlap;
+    }
+  }
+  return match;
+}
+
+/// Every true constraint matched to the learned one of its arc or node (by order when the
+/// node counts agree), frames resolved in `demo` at the true times.
+void matchConstraints(const strategy::StrategyGraph& truth, const strategy::StrategyGraph& learned,
+                      const Demonstration& demo, const learning::OverlapOptions& options,
+                      LearnEvalRow& row) {
+  const std::vector<double>& times = *demo.keyframes;
+  const bool by_order = learned.nodes.size() == truth.nodes.size() &&
+                        learned.arcs.size() == truth.arcs.size() &&
+                        times.size() == truth.nodes.size();
+  const auto timeOf = [&](const std::string& id) {
+    return times[std::min(truth.nodeIndex(id).value(), times.size() - 1)];
+  };
+  for (std::size_t k = 0; k < truth.arcs.size(); ++k) {
+    const strategy::Arc& arc = truth.arcs[k];
+    const double middle = (timeOf(arc.from) + timeOf(arc.to)) / 2;
+    for (const strategy::DomainConstraint& c : arc.constraints)
+      row.matches.push_back(bestMatch(c, by_order ? &learned.arcs[k].constraints : nullptr, demo,
+                                      middle, options, "arc " + arc.from + " -> " + arc.to));
+  }
+  for (std::size_t i = 0; i < truth.nodes.size(); ++i) {
+    const strategy::Node& node = truth.nodes[i];
+    for (const strategy::DomainConstraint& c : node.constraints)
+      row.matches.push_back(bestMatch(c, by_order ? &learned.nodes[i].constraints : nullptr, demo,
+                                      timeOf(node.id), options, "node " + node.id));
+  }
+  double iou = 0;
+  double log_ratio = 0;
+  int ratios = 0;
+  for (const ConstraintMatch& match : row.matches) {
+    if (match.learned.empty()) continue;
+    ++row.matched;
+    iou += match.overlap.iou;
+    if (match.overlap.volume_ratio > 0 && std::isfinite(match.overlap.volume_ratio)) {
+      log_ratio += std::log(match.overlap.volume_ratio);
+      ++ratios;
+    }
+  }
+  row.mean_iou = row.matched > 0 ? iou / row.matched : 0.0;
+  row.volume_ratio = ratios > 0 ? std::exp(log_ratio / ratios) : 0.0;
+}
+
+/// Coverage of the held-out demonstrations, each aligned alone to the learned node count.
+void scoreCoverage(const Context& context, const std::vector<Demonstration>& held_out,
+                   LearnEvalRow& row) {
+  learning::AlignmentOptions alignment;
+  alignment.nodes = row.nodes;
+  for (std::size_t d = 0; d < held_out.size(); ++d) {
+    context.report("scoring", row.train, static_cast<int>(d), static_cast<int>(held_out.size()));
+    const std::vector<Demonstration> one = withoutKeyframes({held_out[d]});
+    std::vector<std::vector<double>> keyframes;
+    try {
+      keyframes = learning::alignDemonstrations(context.segmenter, one, alignment).keyframes;
+    } catch (const InputError&) {
+      ++row.coverage_skipped;  // too few peaks for the learned node count
+      continue;
+    }
+    const learning::Coverage coverage =
+        learning::demonstrationCoverage(row.learned, one.front(), keyframes.front());
+    row.coverage_samples += coverage.samples;
+    row.coverage_inside += coverage.inside;
+  }
+  if (row.coverage_samples > 0)
+    row.coverage = row.coverage_inside / static_cast<double>(row.coverage_samples);
+}
+
+/// The plan as a trajectory of the TRUE strategy: learned node i's time is true node i's.
+validation::Trajectory asTrueTrajectory(const planning::Plan& plan,
+                                        const strategy::StrategyGraph& learned,
+                                        const strategy::StrategyGraph& truth) {
+  const planning::TimedPath path = planning::toTimedPath(plan);
+  validation::Trajectory trajectory;
+  trajectory.strategy = truth.name;
+  for (std::size_t k = 0; k < path.times.size(); ++k)
+    trajectory.points.push_back({path.times[k], path.configurations[k]});
+  for (std::size_t i = 0; i < truth.nodes.size(); ++i)
+    trajectory.node_times[truth.nodes[i].id] = path.node_times.at(learned.nodes[i].id);
+  return trajectory;
+}
+
+/// Plans the learned strategy in every new scene and checks the plans against the truth.
+void scorePlanning(const Context& context, const std::vector<robot::Scene>& scenes,
+                   LearnEvalRow& row) {
+  const bool checkable = row.nodes == row.true_nodes;
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    context.report("planning", row.train, static_cast<int>(s), static_cast<int>(scenes.size()));
+    ++row.scenes;
+    planning::StrategyPlanOptions plan_options;
+    plan_options.planner = context.options.planner;
+    plan_options.parameters = context.options.parameters;
+    plan_options.parameters.seed = demoSeed(context.options.seed, static_cast<int>(s), 1);
+    const Eigen::VectorXd start = robot::startConfiguration(context.robot, scenes[s]);
+    planning::Plan plan;
+    try {
+      plan = planning::planStrategy(context.robot, scenes[s], row.learned, start, plan_options,
+                                    Termination::timeBudget(context.options.budget_s));
+    } catch (const InputError& e) {
+      if (row.plan_note.empty()) row.plan_note = e.what();
+      continue;
+    }
+    if (!plan.solved()) continue;
+    ++row.planned;
+    if (!checkable) continue;
+    const validation::ValidationReport report =
+        validation::validate(context.truth, context.robot, scenes[s],
+                             asTrueTrajectory(plan, row.learned, context.truth));
+    if (report.valid()) {
+      ++row.satisfied;
+    } else if (row.plan_note.empty()) {
+      const validation::Violation& v = *report.violation;
+      row.plan_note =
+          "true strategy: " + validation::toString(v.kind) + " " + v.where + " " + v.what;
+    }
+  }
+}
+
+LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration>& demos, int train,
+                         const std::vector<Demonstration>& held_out,
+                         const std::vector<robot::Scene>& scenes) {
+  LearnEvalRow row;
+  row.train = train;
+  row.true_nodes = static_cast<int>(context.truth.nodes.size());
+  const std::vector<Demonstration> truths(demos.begin(), demos.begin() + train);
+  const std::vector<Demonstration> withheld = withoutKeyframes(truths);
+  context.report("learning", train, 0, 1);
+  const Clock::time_point began = Clock::now();
+  const learning::Alignment alignment =
+      learning::alignDemonstrations(context.segmenter, withheld, {});
+  learning::LearnedStrategy learned =
+      learning::learnStrategy(withheld, alignment.keyframes, context.options.learning);
+  row.learning_s = secondsSince(began);
+  row.learned = std::move(learned.strategy);
+  row.nodes = static_cast<int>(row.learned.nodes.size());
+  scoreKeyframes(truths, alignment.keyframes, context.options.keyframe_margin_s, row);
+  matchConstraints(context.truth, row.learned, truths.front(), context.options.overlap, row);
+  scoreCoverage(context, held_out, row);
+  scorePlanning(context, scenes, row);
+  return row;
+}
+
+std::vector<robot::Scene> newScenes(const robot::Scene& plan_scene, const robot::RobotModel& robot,
+                                    const LearnEvalOptions& options) {
+  Rng rng(demoSeed(options.seed, 0, 1000));
+  std::vector<robot::Scene> scenes;
+  for (int s = 0; s < options.new_scenes; ++s)
+    scenes.push_back(
+        placedScene(plan_scene, options.scene_jitter_m, rng, options.scene_yaw_deg, &robot));
+  return scenes;
+}
+
+}  // namespace
+
+void checkLearnEvalOptions(const LearnEvalOptions& options) {
+  if (options.train_counts.empty()) throw UsageError("learn-eval: train_counts must not be empty");
+  for (const int n : options.train_counts)
+    if (n < 1) throw UsageError("learn-eval: every train count must be >= 1");
+  if (options.held_out < 0) throw UsageError("learn-eval: held_out must be >= 0");
+  if (options.new_scenes < 0) throw UsageError("learn-eval: new_scenes must be >= 0");
+  if (!(options.budget_s > 0)) throw UsageError("learn-eval: budget_s must be > 0");
+  if (!(options.keyframe_margin_s > 0))
+    throw UsageError("learn-eval: keyframe_margin_s must be > 0");
+  if (!(options.scene_jitter_m >= 0) || !(options.scene_yaw_deg >= 0))
+    throw UsageError("learn-eval: scene_jitter_m and scene_yaw_deg must be >= 0");
+  if (options.overlap.samples <= 0) throw UsageError("learn-eval: overlap samples must be > 0");
+  DemoGenOptions generator = options.generator;
+  generator.count = 1;
+  checkDemoGenOptions(generator);
+  planning::checkParameters(options.parameters);
+}
+
+LearnEvalResult evaluateLearning(const strategy::StrategyGraph& truth,
+                                 const robot::RobotModel& robot, const robot::Scene& demo_scene,
+                                 const robot::Scene& plan_scene,
+                                 const learning::SegmenterModel& segmenter,
+                                 const LearnEvalOptions& options,
+                                 const LearnEvalCallback& progress) {
+  checkLearnEvalOptions(options);
+  const Context context{truth, robot, segmenter, options, progress, Clock::now()};
+  const int most = *std::max_element(options.train_counts.begin(), options.train_counts.end());
+  DemoGenOptions generator = options.generator;
+  generator.count = most + options.held_out;
+  generator.seed = options.seed;
+  const std::vector<Demonstration> demos = generateDemonstrations(
+      robot, demo_scene, truth, generator,
+      [&](const DemoProgress& p) { context.report("generating", 0, p.demo, p.count); });
+  LearnEvalResult result;
+  result.generated = static_cast<int>(demos.size());
+  result.generation_s = secondsSince(context.began);
+  if (result.generated < most)
+    throw InputError(
+        {truth.source.string()},
+        "only " + std::to_string(result.generated) + " of " + std::to_string(generator.count) +
+            " demonstrations could be generated, fewer than the largest training count",
+        "train", std::to_string(most));
+  result.held_out = std::min(options.held_out, result.generated - most);
+  const std::vector<Demonstration> held_out(demos.end() - result.held_out, demos.end());
+  const std::vector<robot::Scene> scenes = newScenes(plan_scene, robot, options);
+  for (const int train : options.train_counts)
+    result.rows.push_back(evaluateRow(context, demos, train, held_out, scenes));
+  return result;
+}
+
+}  // namespace stratagem::demos
