@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Trains the shipped keyframe model, data/models/segmenter.json, on the project's own synthetic
+# demonstrations: `stratagem demo-gen` makes N demonstrations (fixed seeds) of each of pour_in
+# (in the kitchen_demo scene), d2_1_slide and force_grasp, with their true keyframes. The model
+# is first trained with the last HOLDOUT demonstrations of each strategy held out and scored on
+# them (keyframe F1 within 0.2 s), then trained on all of them and written.
+#
+# Usage: scripts/train-segmenter.sh [STRATAGEM_EXECUTABLE]
+#   (default: build/stratagem; N=10, HOLDOUT=3, OUT=data/models/segmenter.json from the
+#   environment; KEEP=DIR keeps the demonstrations in DIR)
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+stratagem=${1:-$root/build/stratagem}
+n=${N:-10}
+holdout=${HOLDOUT:-3}
+out=${OUT:-$root/data/models/segmenter.json}
+work=${KEEP:-$(mktemp -d)}
+[[ -n ${KEEP:-} ]] || trap 'rm -rf "$work"' EXIT
+mkdir -p "$work"
+
+# name strategy seed [demo-gen options...]
+generate() {
+  local name=$1 strategy=$2 seed=$3
+  shift 3
+  "$stratagem" demo-gen "$root/data/strategies/$strategy.yaml" --n "$n" --seed "$seed" \
+    --name "$name" -o "$work/$name" "$@" >&2
+}
+
+generate pour_in pour_in 1 --scene "$root/data/scenes/kitchen_demo.yaml"
+generate slide d2_1_slide 2
+generate grasp force_grasp 3
+
+train=()
+held=()
+for name in pour_in slide grasp; do
+  mapfile -t files < <(ls "$work/$name"/*.csv | sort)
+  count=${#files[@]}
+  train+=("${files[@]:0:count-holdout}")
+  held+=("${files[@]:count-holdout}")
+done
+
+echo "== held-out evaluation (${#train[@]} trained, ${#held[@]} held out)"
+"$stratagem" learn-segmenter "${train[@]}" "${held[@]}" --holdout "${#held[@]}" \
+  -o "$work/holdout_model.json"
+echo "== shipped model (all ${#train[@]} + ${#held[@]} demonstrations)"
+mkdir -p "$(dirname "$out")"
+"$stratagem" learn-segmenter "${train[@]}" "${held[@]}" -o "$out"
