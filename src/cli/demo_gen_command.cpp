@@ -151,7 +151,9 @@ RegisteredCommand addDemoGen(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--attempts", g.attempts, "Placements and plans tried per demonstration")
       ->capture_default_str();
-  cmd->add_flag("!--no-shortcut", g.shortcut, "Keep the planned path as it is");
+  cmd->add_option("--shortcut", g.shortcut_attempts,
+                  "Shortcut attempts on the planned path (0: keep it as planned)")
+      ->capture_default_str();
   addPlannerParameters(cmd, g.parameters);
   cmd->add_option("--package-path", options->package_paths,
                   "Folder where package://NAME/... resolves as FOLDER/NAME/... (repeatable)");

@@ -39,9 +39,11 @@ std::optional<planning::Plan> planAttempt(const robot::RobotModel& robot, const 
   planning::Plan plan = planning::planStrategy(robot, scene, expanded, start, plan_options,
                                                Termination::timeBudget(options.budget_s));
   if (!plan.solved() || plan.configurations.size() < 2) return std::nullopt;
-  if (options.shortcut) {
+  if (options.shortcut_attempts > 0) {
     const planning::PlanningProblem whole(robot, scene, expanded, start, plan_options.parameters);
-    plan = planning::shortcut(whole, plan, rng);
+    planning::ShortcutOptions shortcut;
+    shortcut.attempts = static_cast<std::uint64_t>(options.shortcut_attempts);
+    plan = planning::shortcut(whole, plan, rng, shortcut);
   }
   return plan;
 }
@@ -55,6 +57,8 @@ void checkDemoGenOptions(const DemoGenOptions& options) {
     throw UsageError("demo-gen: placement jitter and yaw must be >= 0");
   if (!(options.budget_s > 0)) throw UsageError("demo-gen: the budget must be positive");
   if (options.attempts < 1) throw UsageError("demo-gen: attempts must be at least 1");
+  if (options.shortcut_attempts < 0)
+    throw UsageError("demo-gen: shortcut attempts must be 0 (none) or more");
   const auto& names = planning::plannerNames();
   if (std::find(names.begin(), names.end(), options.planner) == names.end())
     throw UsageError("demo-gen: unknown planner " + options.planner);

@@ -29,20 +29,43 @@ std::vector<double> cumulativeLength(const std::vector<Eigen::VectorXd>& path) {
   return length;
 }
 
-/// The shortest minimum-jerk duration of ticks [from, to] of the path within the velocity limits.
-double fastestDuration(const std::vector<Eigen::VectorXd>& path, Tick from, Tick to,
-                       const Eigen::VectorXd& velocity_limits) {
-  double per_length = 0;  // the largest |dq_j| / (|dq| v_j)
-  double length = 0;
-  for (Tick k = from; k < to; ++k) {
-    const Eigen::VectorXd step = path[k + 1] - path[k];
-    const double norm = step.norm();
-    if (norm == 0) continue;
-    length += norm;
-    per_length =
-        std::max(per_length, (step.cwiseAbs().array() / velocity_limits.array()).maxCoeff() / norm);
+/// The speed of the minimum-jerk profile, ds/du = 30 u^2 (1 - u)^2.
+double minimumJerkSpeed(double u) { return 30 * u * u * (1 - u) * (1 - u); }
+
+/// The u in [0, 1] with minimumJerk(u) = s (bisection; the profile increases strictly).
+double inverseMinimumJerk(double s) {
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = (lo + hi) / 2;
+    (minimumJerk(mid) < s ? lo : hi) = mid;
   }
-  return kMinimumJerkPeak * length * per_length;
+  return (lo + hi) / 2;
+}
+
+/// The highest profile speed over [u_a, u_b] (it peaks at u = 1/2).
+double peakSpeedOver(double u_a, double u_b) {
+  if (u_a <= 0.5 && 0.5 <= u_b) return kMinimumJerkPeak;
+  return std::max(minimumJerkSpeed(u_a), minimumJerkSpeed(u_b));
+}
+
+/// The shortest minimum-jerk duration T of ticks [from, to] of the path (length L) within the
+/// velocity limits v: joint j moves at |dq_j| / |dq| (L / T) s'(u) on a piece dq, so T is the
+/// largest |dq_j| / (|dq| v_j) L s'(u) over the pieces, joints j and the u the piece spans.
+double fastestDuration(const std::vector<Eigen::VectorXd>& path, const std::vector<double>& length,
+                       Tick from, Tick to, const Eigen::VectorXd& velocity_limits) {
+  const double total = length[to] - length[from];
+  double fastest = 0;
+  double u_a = 0;
+  for (Tick k = from; k < to; ++k) {
+    const double norm = length[k + 1] - length[k];
+    if (norm == 0) continue;
+    const double u_b = inverseMinimumJerk((length[k + 1] - length[from]) / total);
+    const Eigen::VectorXd step = path[k + 1] - path[k];
+    const double per_length = (step.cwiseAbs().array() / velocity_limits.array()).maxCoeff() / norm;
+    fastest = std::max(fastest, per_length * total * peakSpeedOver(u_a, u_b));
+    u_a = u_b;
+  }
+  return fastest;
 }
 
 /// Durations of one timing of the events: segment i joins events i-1 and i (index 0 unused);
@@ -172,7 +195,8 @@ HumanMotion humanLikeMotion(const robot::RobotModel& robot, const strategy::Stra
     const double warp = rng.uniform(options.warp_min, options.warp_max);
     const bool moves = length[events[i]] != length[events[i - 1]];
     const double fastest =
-        moves ? fastestDuration(path, events[i - 1], events[i], robot.velocityLimits()) : 0.0;
+        moves ? fastestDuration(path, length, events[i - 1], events[i], robot.velocityLimits())
+              : 0.0;
     const double natural =
         moves ? std::max(options.min_segment_s, fastest / options.peak_speed_fraction) : 0.0;
     const double base = std::max(natural, planned.segment[i] / options.warp_min);

@@ -24,10 +24,14 @@ struct Task {
   strategy::StrategyGraph expanded;
 };
 
-Task loadTask(const std::string& strategy, const std::string& scene) {
-  return {robot::RobotModel::load(kData + "robots/bimanual_lwr.yaml"),
+Task loadTask(const std::string& strategy, const std::string& scene,
+              const std::string& robot = "bimanual_lwr.yaml") {
+  const std::string file = strategy.find('/') == std::string::npos
+                               ? kData + "strategies/" + strategy
+                               : std::string(STRATAGEM_SOURCE_DIR) + "/" + strategy;
+  return {robot::RobotModel::load(kData + "robots/" + robot),
           robot::loadScene(kData + "scenes/" + scene),
-          strategy::expandHierarchy(strategy::loadStrategy(kData + "strategies/" + strategy))};
+          strategy::expandHierarchy(strategy::loadStrategy(file))};
 }
 
 DemoGenOptions fewDemos(int count, std::uint64_t seed) {
@@ -81,8 +85,11 @@ void expectValidDemonstration(const Task& task, const GeneratedDemonstration& ma
   EXPECT_EQ(demo.keyframes->front(), 0.0);
   EXPECT_EQ(demo.keyframes->back(), demo.times.back());
   EXPECT_EQ(demo.times, made.motion.times);
-  for (const auto& m : task.robot.manipulators())
-    EXPECT_EQ(demo.poses.at(m.name).size(), demo.times.size());
+  for (const auto& m : task.robot.manipulators()) {
+    if (m.name.front() == 'H') {
+      EXPECT_EQ(demo.poses.at(m.name).size(), demo.times.size());
+    }
+  }
   for (const auto& object : made.scene.objects) EXPECT_TRUE(demo.poses.count(object.name));
   for (const auto& hand : task.robot.hands())
     EXPECT_EQ(demo.joints.at(hand.name).size(), demo.times.size());
@@ -182,6 +189,31 @@ TEST(DemoGeneratorTest, PourInDemonstrationKeepsTheStrategyAtEverySample) {
   EXPECT_EQ(made->motion.keyframes().size(), task.expanded.nodes.size());
 }
 
+TEST(DemoGeneratorTest, ParallelArcsDemonstrationKeepsTheStrategyAtEverySample) {
+  const Task task = loadTask("tests/data/planning/parallel.yaml", "kitchen.yaml");
+  const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 2), 0);
+  ASSERT_TRUE(made.has_value());
+  expectValidDemonstration(task, *made);
+}
+
+TEST(DemoGeneratorTest, RecordsTheForceSensorAsNoiseAndOnlyHandChannels) {
+  const Task task =
+      loadTask("tests/data/planning/arm6_sequential.yaml", "table_grasp.yaml", "arm6_ft_hand.yaml");
+  const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 2), 0);
+  ASSERT_TRUE(made.has_value());
+  expectValidDemonstration(task, *made);
+  const auto& demo = made->demo;
+  EXPECT_EQ(demo.sensor_frames.at("F1"), "world");
+  const auto& forces = demo.forces.at("F1");
+  ASSERT_EQ(forces.size(), demo.times.size());
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& f : forces) mean += f / static_cast<double>(forces.size());
+  EXPECT_LT(mean.norm(), 0.1);  // 0.2 N noise around zero
+  EXPECT_GT(forces.front().norm(), 0);
+  EXPECT_TRUE(demo.poses.count("H1"));
+  EXPECT_FALSE(demo.poses.count("Tip1"));  // fingertip manipulators are no demonstration channel
+}
+
 TEST(DemoGeneratorTest, SameSeedSameFilesOtherSeedOtherFiles) {
   const Task task = loadTask("d2_1_slide.yaml", "kitchen.yaml");
   const test::TempDir dir;
@@ -257,6 +289,9 @@ TEST(DemoGeneratorTest, RefusesOptionsOutOfRange) {
   EXPECT_THROW(checkDemoGenOptions(options), UsageError);
   options = {};
   options.planner = "nope";
+  EXPECT_THROW(checkDemoGenOptions(options), UsageError);
+  options = {};
+  options.shortcut_attempts = -1;
   EXPECT_THROW(checkDemoGenOptions(options), UsageError);
   EXPECT_NE(demoSeed(1, 0, 0), demoSeed(1, 1, 0));
   EXPECT_NE(demoSeed(1, 0, 0), demoSeed(1, 0, 1));

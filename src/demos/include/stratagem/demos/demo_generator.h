@@ -36,8 +36,11 @@ struct DemoGenOptions {
   /// The planner's parameters; the seed is replaced by one derived from `seed`, the
   /// demonstration's index and the attempt.
   planning::PlannerParameters parameters;
-  int attempts = 5;      ///< placements and plans tried per demonstration before giving up, >= 1
-  bool shortcut = true;  ///< shorten the planned path (keeps it valid) before re-timing
+  int attempts = 5;  ///< placements and plans tried per demonstration before giving up, >= 1
+  /// Random shortcut attempts on the planned path before re-timing (planning::shortcut; it
+  /// stays valid): RRT paths wander, a person's hand goes rather straight. 0 keeps the path.
+  /// (On pour_in, 10x more attempts shorten the motion by about 10% at 6x the time.)
+  int shortcut_attempts = 100;
 };
 
 /// Throws UsageError naming the option when one is out of range (the planner's parameters and
@@ -71,7 +74,7 @@ std::uint64_t demoSeed(std::uint64_t seed, int index, int attempt);
 /// Demonstration `index` (0-based, named NAME_01 for index 0, two digits or as many as the
 /// count needs): per attempt (seeded by demoSeed) a placed scene (placedScene with the robot
 /// check), a plan by options.planner from the scene's start configuration within budget_s,
-/// shortened when options.shortcut, re-timed (humanLikeMotion) and recorded
+/// shortened by options.shortcut_attempts, re-timed (humanLikeMotion) and recorded
 /// (recordDemonstration). nullopt when every attempt failed to plan. Deterministic for a seed
 /// when every plan is found well within its budget (a plan cut short by the clock may differ).
 /// Throws InputError for a constraint that does not resolve against robot and scene, UsageError

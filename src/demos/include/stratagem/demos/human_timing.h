@@ -54,21 +54,21 @@ double minimumJerk(double u);
 /// `plan` (solved, for `expanded` on `robot`) re-timed as the file comment says. Events are
 /// the distinct node ticks (and the path's first and last ticks); segment i joins events i-1
 /// and i along the path's ticks (a piecewise-linear joint-space path, length L_i in the
-/// Euclidean joint-space norm). Its natural duration is max(min_segment_s, 1.875 L_i c_i /
-/// peak_speed_fraction), where c_i is the largest |dq_j| / (|dq| v_j) over its pieces and
-/// joints j (1.875 L_i c_i is the shortest minimum-jerk duration within the velocity limits v),
-/// and 0 for a segment that does not move; but at least the plan's duration of the segment
-/// over warp_min (the plan keeps the lower bounds of the strategy's durations, and so does a
-/// timing whose every segment lasts as long as the plan's or longer). Its duration is the
-/// natural one times a drawn warp, never below 1.875 L_i c_i. Pauses at inner events and rests
-/// after the start and before the end are drawn in [pause_min_s, pause_max_s]; an inner node's time
-/// is the middle of its pause, the start node's 0, the target's the end of the final rest, which is
-/// stretched onto the sample grid. When those node times break a window or duration of `expanded`,
-/// every drawn duration, pause and rest is blended towards the plan's timing (the plan's segment
-/// durations, no pauses) with weights 0.75, 0.5, 0.25 and 0 until they keep them (the plan's
-/// own times are proven). Between a pause's end and the next arrival the configuration
-/// follows the path at arc length L_i s((t - departure) / T_i); it holds still otherwise.
-/// Throws UsageError when the plan is not solved or options are out of range.
+/// Euclidean joint-space norm). Its fastest duration F_i is the shortest in which the
+/// minimum-jerk profile keeps every joint within its URDF velocity limit (on each piece of the
+/// path, with the profile's peak speed over that piece); its natural duration is
+/// max(min_segment_s, F_i / peak_speed_fraction), and 0 for a segment that does not move; but
+/// at least the plan's duration of the segment over warp_min (the plan keeps the lower bounds
+/// of the strategy's durations, and so does a timing whose every segment lasts as long as the
+/// plan's or longer). Its duration T_i is the natural one times a drawn warp, never below F_i.
+/// Pauses at inner events and rests after the start and before the end are drawn in [pause_min_s,
+/// pause_max_s]; an inner node's time is the middle of its pause, the start node's 0, the target's
+/// the end of the final rest, which is stretched onto the sample grid. When those node times break
+/// a window or duration of `expanded`, every drawn duration, pause and rest is blended towards the
+/// plan's timing (the plan's segment durations, no pauses) with weights 0.75, 0.5, 0.25 and 0 until
+/// they keep them (the plan's own times are proven). Between a pause's end and the next arrival the
+/// configuration follows the path at arc length L_i s((t - departure) / T_i); it holds still
+/// otherwise. Throws UsageError when the plan is not solved or options are out of range.
 HumanMotion humanLikeMotion(const robot::RobotModel& robot, const strategy::StrategyGraph& expanded,
                             const planning::Plan& plan, const TimingOptions& options, Rng& rng);
 
