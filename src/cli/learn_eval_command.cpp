@@ -98,6 +98,7 @@ Json rowJson(const demos::LearnEvalRow& row) {
   return Json{{"train", row.train},
               {"nodes", row.nodes},
               {"true_nodes", row.true_nodes},
+              {"node_map", row.node_map},
               {"keyframes",
                {{"f1", row.keyframes.f1},
                 {"precision", row.keyframes.precision},
@@ -175,7 +176,8 @@ RegisteredCommand addLearnEval(CLI::App& app) {
       "--margin and the mean timing error of the matched node times; per true constraint the\n"
       "Monte Carlo IoU and volume ratio of the learned constraint of the same object and\n"
       "quantity on the same arc (node), arcs matched by order when the node counts agree\n"
-      "(matched = true constraints with a learned match); the share of the held-out\n"
+      "(matched = true constraints with a learned match; when the node counts differ, true nodes\n"
+      "map to the learned nodes nearest in time); the share of the held-out\n"
       "demonstrations' samples inside the learned constraints (coverage); the share of --scenes\n"
       "placements of --plan-scene in which the learned strategy plans and the plan satisfies\n"
       "the TRUE strategy (plan_ok, as `check`); the alignment and learning time.\n"

@@ -66,55 +66,8 @@ void scoreKeyframes(const std::vector<Demonstration>& train,
   row.timing_error_s = matched > 0 ? total_error / matched : 0.0;
 }
 
-/// The learned constraint among `candidates` with the object and quantity of `truth` that
-/// overlaps it most, compared in `demo` at `time`.
-ConstraintMatch bestMatch(const strategy::DomainConstraint& truth,
-                          const std::vector<strategy::DomainConstraint>* candidates,
-                          const Demonstration& demo, double time,
-                          const learning::OverlapOptions& options, std::string where) {
-  ConstraintMatch match{std::move(where), strategy::toShortString(truth), {}, {}};
-  if (candidates == nullptr) return match;
-  for (const strategy::DomainConstraint& learned : *candidates) {
-    if (learned.object != truth.object || learned.quantity != truth.quantity) continue;
-    learning::RegionOverlap overlap;
-    try {
-      overlap = learning::regionOverlap(learned, truth, demo, time, options);
-    } catch (const InputError&) {
-      continue;  // a frame the demonstration does not have: not comparable
-    }
-    if (match.learned.empty() || overlap.iou > match.overlap.iou) {
-      match.learned = strategy::toShortString(learned);
-      match.overlap = overlap;
-    }
-  }
-  return match;
-}
-
-/// Every true constraint matched to the learned one of its arc or node (by order when the
-/// node counts agree), frames resolved in `demo` at the true times.
-void matchConstraints(const strategy::StrategyGraph& truth, const strategy::StrategyGraph& learned,
-                      const Demonstration& demo, const learning::OverlapOptions& options,
-                      LearnEvalRow& row) {
-  const std::vector<double>& times = *demo.keyframes;
-  const bool by_order = learned.nodes.size() == truth.nodes.size() &&
-                        learned.arcs.size() == truth.arcs.size() &&
-                        times.size() == truth.nodes.size();
-  const auto timeOf = [&](const std::string& id) {
-    return times[std::min(truth.nodeIndex(id).value(), times.size() - 1)];
-  };
-  for (std::size_t k = 0; k < truth.arcs.size(); ++k) {
-    const strategy::Arc& arc = truth.arcs[k];
-    const double middle = (timeOf(arc.from) + timeOf(arc.to)) / 2;
-    for (const strategy::DomainConstraint& c : arc.constraints)
-      row.matches.push_back(bestMatch(c, by_order ? &learned.arcs[k].constraints : nullptr, demo,
-                                      middle, options, "arc " + arc.from + " -> " + arc.to));
-  }
-  for (std::size_t i = 0; i < truth.nodes.size(); ++i) {
-    const strategy::Node& node = truth.nodes[i];
-    for (const strategy::DomainConstraint& c : node.constraints)
-      row.matches.push_back(bestMatch(c, by_order ? &learned.nodes[i].constraints : nullptr, demo,
-                                      timeOf(node.id), options, "node " + node.id));
-  }
+/// The mean IoU and the geometric mean volume ratio of the matched constraints.
+void summarise(LearnEvalRow& row) {
   double iou = 0;
   double log_ratio = 0;
   int ratios = 0;
@@ -129,6 +82,102 @@ void matchConstraints(const strategy::StrategyGraph& truth, const strategy::Stra
   }
   row.mean_iou = row.matched > 0 ? iou / row.matched : 0.0;
   row.volume_ratio = ratios > 0 ? std::exp(log_ratio / ratios) : 0.0;
+}
+
+/// The learned constraint among `candidates` with the object and quantity of `truth` that
+/// overlaps it most, compared in `demo` at `time`.
+ConstraintMatch bestMatch(const strategy::DomainConstraint& truth,
+                          const std::vector<const strategy::DomainConstraint*>& candidates,
+                          const Demonstration& demo, double time,
+                          const learning::OverlapOptions& options, std::string where) {
+  ConstraintMatch match{std::move(where), strategy::toShortString(truth), {}, {}};
+  for (const strategy::DomainConstraint* learned : candidates) {
+    if (learned->object != truth.object || learned->quantity != truth.quantity) continue;
+    learning::RegionOverlap overlap;
+    try {
+      overlap = learning::regionOverlap(*learned, truth, demo, time, options);
+    } catch (const InputError&) {
+      continue;  // a frame the demonstration does not have: not comparable
+    }
+    if (match.learned.empty() || overlap.iou > match.overlap.iou) {
+      match.learned = strategy::toShortString(*learned);
+      match.overlap = overlap;
+    }
+  }
+  return match;
+}
+
+/// The learned node of each true node: by order when the counts agree; else the learned node
+/// whose aligned time in the first training demonstration is nearest the true node's true
+/// time (start to start, end to end). Empty when the times do not fit the nodes or two true
+/// nodes would share a learned one.
+std::vector<int> nodeMap(std::size_t true_nodes, std::size_t learned_nodes,
+                         const std::vector<double>& true_times,
+                         const std::vector<double>& aligned_times) {
+  if (true_times.size() != true_nodes || aligned_times.size() != learned_nodes) return {};
+  std::vector<int> map(true_nodes);
+  for (std::size_t i = 0; i < true_nodes; ++i) {
+    std::size_t nearest = 0;
+    for (std::size_t j = 1; j < learned_nodes; ++j)
+      if (std::abs(aligned_times[j] - true_times[i]) <
+          std::abs(aligned_times[nearest] - true_times[i]))
+        nearest = j;
+    map[i] = true_nodes == learned_nodes ? static_cast<int>(i) : static_cast<int>(nearest);
+  }
+  map.front() = 0;
+  map.back() = static_cast<int>(learned_nodes) - 1;
+  for (std::size_t i = 1; i < true_nodes; ++i)
+    if (map[i] <= map[i - 1]) return {};
+  return map;
+}
+
+/// The constraints of the learned chain's arcs from node `first` to node `last`.
+std::vector<const strategy::DomainConstraint*> arcConstraints(
+    const strategy::StrategyGraph& learned, int first, int last) {
+  std::vector<const strategy::DomainConstraint*> constraints;
+  for (int k = first; k < last; ++k)
+    for (const strategy::DomainConstraint& c :
+         learned.arcs[static_cast<std::size_t>(k)].constraints)
+      constraints.push_back(&c);
+  return constraints;
+}
+
+std::vector<const strategy::DomainConstraint*> nodeConstraints(const strategy::Node& node) {
+  std::vector<const strategy::DomainConstraint*> constraints;
+  for (const strategy::DomainConstraint& c : node.constraints) constraints.push_back(&c);
+  return constraints;
+}
+
+/// Every true constraint matched to the learned one of its arc (the learned arcs between the
+/// mapped nodes) or node (the mapped node), frames resolved in `demo` at the true times.
+void matchConstraints(const strategy::StrategyGraph& truth, const strategy::StrategyGraph& learned,
+                      const Demonstration& demo, const learning::OverlapOptions& options,
+                      LearnEvalRow& row) {
+  const std::vector<double>& times = *demo.keyframes;
+  const bool mapped = !row.node_map.empty() && learned.arcs.size() + 1 == learned.nodes.size();
+  const auto indexOf = [&](const std::string& id) { return truth.nodeIndex(id).value(); };
+  const auto timeOf = [&](const std::string& id) {
+    return times[std::min(indexOf(id), times.size() - 1)];
+  };
+  for (const strategy::Arc& arc : truth.arcs) {
+    const double middle = (timeOf(arc.from) + timeOf(arc.to)) / 2;
+    const auto candidates = mapped ? arcConstraints(learned, row.node_map[indexOf(arc.from)],
+                                                    row.node_map[indexOf(arc.to)])
+                                   : std::vector<const strategy::DomainConstraint*>{};
+    for (const strategy::DomainConstraint& c : arc.constraints)
+      row.matches.push_back(
+          bestMatch(c, candidates, demo, middle, options, "arc " + arc.from + " -> " + arc.to));
+  }
+  for (std::size_t i = 0; i < truth.nodes.size(); ++i) {
+    const strategy::Node& node = truth.nodes[i];
+    const auto candidates =
+        mapped ? nodeConstraints(learned.nodes[static_cast<std::size_t>(row.node_map[i])])
+               : std::vector<const strategy::DomainConstraint*>{};
+    for (const strategy::DomainConstraint& c : node.constraints)
+      row.matches.push_back(
+          bestMatch(c, candidates, demo, timeOf(node.id), options, "node " + node.id));
+  }
+  summarise(row);
 }
 
 /// Coverage of the held-out demonstrations, each aligned alone to the learned node count.
@@ -158,21 +207,23 @@ void scoreCoverage(const Context& context, const std::vector<Demonstration>& hel
 /// The plan as a trajectory of the TRUE strategy: learned node i's time is true node i's.
 validation::Trajectory asTrueTrajectory(const planning::Plan& plan,
                                         const strategy::StrategyGraph& learned,
-                                        const strategy::StrategyGraph& truth) {
+                                        const strategy::StrategyGraph& truth,
+                                        const std::vector<int>& node_map) {
   const planning::TimedPath path = planning::toTimedPath(plan);
   validation::Trajectory trajectory;
   trajectory.strategy = truth.name;
   for (std::size_t k = 0; k < path.times.size(); ++k)
     trajectory.points.push_back({path.times[k], path.configurations[k]});
   for (std::size_t i = 0; i < truth.nodes.size(); ++i)
-    trajectory.node_times[truth.nodes[i].id] = path.node_times.at(learned.nodes[i].id);
+    trajectory.node_times[truth.nodes[i].id] =
+        path.node_times.at(learned.nodes[static_cast<std::size_t>(node_map[i])].id);
   return trajectory;
 }
 
 /// Plans the learned strategy in every new scene and checks the plans against the truth.
 void scorePlanning(const Context& context, const std::vector<robot::Scene>& scenes,
                    LearnEvalRow& row) {
-  const bool checkable = row.nodes == row.true_nodes;
+  const bool checkable = !row.node_map.empty();
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     context.report("planning", row.train, static_cast<int>(s), static_cast<int>(scenes.size()));
     ++row.scenes;
@@ -194,7 +245,7 @@ void scorePlanning(const Context& context, const std::vector<robot::Scene>& scen
     if (!checkable) continue;
     const validation::ValidationReport report =
         validation::validate(context.truth, context.robot, scenes[s],
-                             asTrueTrajectory(plan, row.learned, context.truth));
+                             asTrueTrajectory(plan, row.learned, context.truth, row.node_map));
     if (report.valid()) {
       ++row.satisfied;
     } else if (row.plan_note.empty()) {
@@ -223,6 +274,8 @@ LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration
   row.learned = std::move(learned.strategy);
   row.nodes = static_cast<int>(row.learned.nodes.size());
   scoreKeyframes(truths, alignment.keyframes, context.options.keyframe_margin_s, row);
+  row.node_map = nodeMap(context.truth.nodes.size(), row.learned.nodes.size(),
+                         *truths.front().keyframes, alignment.keyframes.front());
   matchConstraints(context.truth, row.learned, truths.front(), context.options.overlap, row);
   scoreCoverage(context, held_out, row);
   scorePlanning(context, scenes, row);

@@ -8,18 +8,20 @@
 /// - keyframes: the aligned node times of the n training demonstrations against their true
 ///   keyframes (keyframeAccuracy within LearnEvalOptions::keyframe_margin_s), pooled over the
 ///   demonstrations: F1 from the summed matches, the mean timing error over every pair;
-/// - regions: when the learned chain has the true strategy's node count, true arc k is
-///   matched to learned arc k and true node i to learned node i; each true constraint to the
-///   learned constraint of its arc (node) with the same object and quantity and the largest
-///   IoU (regionOverlap, frames resolved in the first training demonstration at the middle of
-///   the arc's true segment or at the node's true time). A true constraint with no such
-///   learned one, or any when the node counts differ, is unmatched;
+/// - node map: true node i is learned node i when the node counts agree; else the learned
+///   node whose aligned time in the first training demonstration is nearest true node i's
+///   true time (start to start, end to end); none when two true nodes would share one;
+/// - regions: each true constraint is matched to the learned constraint with the same object
+///   and quantity and the largest IoU (regionOverlap, frames resolved in the first training
+///   demonstration at the middle of the arc's true segment or at the node's true time) among
+///   those of the mapped node, or of the learned arcs between the true arc's mapped nodes. A
+///   true constraint with no such learned one, or any without a node map, is unmatched;
 /// - coverage: each held-out demonstration aligned to the learned node count (its keyframes
 ///   withheld), demonstrationCoverage pooled over them;
 /// - planning: in `new_scenes` placements of the plan scene (placedScene with the robot check)
 ///   the learned strategy is planned (planStrategy from the scene's start configuration) and,
-///   when the node counts agree, the plan is validated against the TRUE strategy with learned
-///   node i's time as true node i's (as `stratagem check` does);
+///   with a node map, the plan is validated against the TRUE strategy, each true node at its
+///   mapped learned node's time (as `stratagem check` does);
 /// - the wall-clock time of alignment and learning.
 
 #include <cstdint>
@@ -69,9 +71,11 @@ struct ConstraintMatch {
 
 /// The scores of one training count.
 struct LearnEvalRow {
-  int train = 0;                         ///< demonstrations learned from
-  int nodes = 0;                         ///< nodes of the learned chain
-  int true_nodes = 0;                    ///< nodes of the true strategy
+  int train = 0;       ///< demonstrations learned from
+  int nodes = 0;       ///< nodes of the learned chain
+  int true_nodes = 0;  ///< nodes of the true strategy
+  /// Per true node, the index of the learned node it is matched to (empty: none could be).
+  std::vector<int> node_map;
   int detected = 0;                      ///< aligned node times of the training demonstrations
   int true_keyframes = 0;                ///< their true keyframes
   learning::KeyframeScore keyframes;     ///< pooled over the training demonstrations
