@@ -1,0 +1,79 @@
+// `stratagem learn-eval` end to end on the smallest sequential strategy: a segmenter trained in
+// the test on demonstrations `demo-gen` makes, the table and the JSON, exit codes.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "cli_test.h"
+#include "stratagem/learning/demonstration.h"
+#include "stratagem/learning/segmenter.h"
+
+namespace stratagem::test {
+namespace {
+
+const std::string kSource = std::string(STRATAGEM_SOURCE_DIR) + "/";
+const std::string kSequential = kSource + "tests/data/planning/sequential.yaml";
+
+/// A segmenter trained on three demonstrations of the sequential strategy (seed 50, not the
+/// evaluation's), written to `folder`/model.json.
+std::filesystem::path trainedSegmenter(const std::filesystem::path& folder) {
+  const RunResult made = runStratagem("demo-gen '" + kSequential + "' --n 3 --seed 50 -o '" +
+                                      (folder / "train").string() + "'");
+  EXPECT_EQ(made.exit_code, 0) << made.out << made.err;
+  std::vector<learning::Demonstration> demos;
+  for (const char* stem : {"sequential_01", "sequential_02", "sequential_03"})
+    demos.push_back(learning::loadDemonstration(folder / "train" / (std::string(stem) + ".csv")));
+  const std::filesystem::path model = folder / "model.json";
+  learning::saveSegmenter(learning::trainSegmenter(demos), model);
+  return model;
+}
+
+TEST(LearnEvalCliTest, ScoresEachTrainingCountInATableAndJson) {
+  const TempDir dir;
+  const std::filesystem::path model = trainedSegmenter(dir.path());
+  const std::filesystem::path json = dir.path() / "eval.json";
+  const RunResult run = runStratagem("learn-eval '" + kSequential +
+                                     "' --train 1 --held-out 1 --scenes 1 --budget 5 --seed 3 "
+                                     "--iou-samples 2000 --segmenter '" +
+                                     model.string() + "' --json '" + json.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("learn-eval sequential: 2 demonstrations generated"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("coverage"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("learning (n = 1)"), std::string::npos) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(readFile(json));
+  EXPECT_EQ(result["format"], "stratagem.learn-eval/1");
+  EXPECT_EQ(result["held_out"], 1);
+  ASSERT_EQ(result["rows"].size(), 1u);
+  const nlohmann::json& row = result["rows"][0];
+  EXPECT_EQ(row["train"], 1);
+  EXPECT_EQ(row["true_nodes"], 3);
+  EXPECT_EQ(row["keyframes"]["true"], 3);
+  EXPECT_GE(row["keyframes"]["matched"].get<int>(), 2);  // start and end at least
+  EXPECT_LT(row["keyframes"]["timing_error_s"].get<double>(), 0.2);
+  // Four true constraints (two arcs, two nodes), each listed matched or not.
+  EXPECT_EQ(row["regions"]["true_constraints"], 4);
+  EXPECT_EQ(row["regions"]["constraints"].size(), 4u);
+  EXPECT_GT(row["coverage"]["samples"].get<int>(), 100);
+  EXPECT_EQ(row["planning"]["scenes"], 1);
+  EXPECT_GT(row["learning_s"].get<double>(), 0.0);
+}
+
+TEST(LearnEvalCliTest, BadInputExitsTwo) {
+  const TempDir dir;
+  const RunResult zero = runStratagem("learn-eval '" + kSequential + "' --train 0,1");
+  EXPECT_EQ(zero.exit_code, 2) << zero.err;
+  EXPECT_NE(zero.err.find("train count"), std::string::npos) << zero.err;
+  const RunResult missing = runStratagem("learn-eval '" + kSource + "no_such.yaml'");
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  const RunResult model = runStratagem("learn-eval '" + kSequential + "' --segmenter '" +
+                                       (dir.path() / "none.json").string() + "'");
+  EXPECT_EQ(model.exit_code, 2) << model.err;
+  EXPECT_NE(model.err.find("none.json"), std::string::npos) << model.err;
+  const RunResult scenes = runStratagem("learn-eval '" + kSequential + "' --scenes -1");
+  EXPECT_EQ(scenes.exit_code, 2) << scenes.err;
+}
+
+}  // namespace
+}  // namespace stratagem::test
