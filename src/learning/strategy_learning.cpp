@@ -19,8 +19,11 @@ using strategy::RegionType;
 /// Most values a reference fit (V_all) takes from the whole demonstrations: every k-th sample
 /// beyond it (the reference is a normaliser, its exact size matters little).
 constexpr std::size_t kMaxReferenceValues = 600;
+/// Most values a candidate is screened on (every k-th sample of the segment beyond it); the
+/// kept ones are fitted again to every value.
+constexpr std::size_t kMaxScreenValues = 300;
 /// Two axes of one body whose directions differ less than this are one direction.
-constexpr double kSameDirectionCos = 0.9998;  // 1 degree
+constexpr double kSameDirectionCos = 0.996;  // 5 degrees: each entity has its own noise
 /// Keyframes may miss the demonstration's ends by this much, seconds.
 constexpr double kEndTolerance = 1e-6;
 
@@ -54,23 +57,43 @@ struct Learner {
   std::map<std::tuple<std::string, Quantity, std::string, RegionType>, double> references;
 };
 
-bool isFixedObject(const Demonstration& demo, std::string_view entity) {
+/// Whether the pose stays within the still thresholds of where it starts, over one
+/// demonstration (rotation by the angle of the relative rotation).
+bool staysPut(const Demonstration& demo, std::string_view entity, const LearningOptions& options) {
+  const Eigen::Isometry3d first = framePose(demo, entity, 0);
+  for (std::size_t i = 1; i < demo.times.size(); ++i) {
+    const Eigen::Isometry3d now = framePose(demo, entity, i);
+    const Eigen::AngleAxisd turn(first.linear().transpose() * now.linear());
+    if ((now.translation() - first.translation()).norm() > options.still_distance ||
+        std::abs(turn.angle()) > degToRad(options.still_angle_deg)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// A scene object that is not held and, when it has pose channels, stays put.
+bool isFixedObject(const Demonstration& demo, std::string_view entity,
+                   const LearningOptions& options) {
   const robot::SceneObject* object = demo.scene.findObject(entity.substr(0, entity.find('.')));
-  return object && !object->held_by && !demo.poses.contains(object->name);
+  if (!object || object->held_by) return false;
+  return !demo.poses.contains(object->name) || staysPut(demo, object->name, options);
 }
 
 /// The rigid body of a pose entity, fixed objects being the world's.
-std::string bodyOf(const Demonstration& demo, std::string_view entity) {
-  return isFixedObject(demo, entity) ? "world" : rigidBodyOf(demo, entity);
+std::string bodyOf(const Demonstration& demo, std::string_view entity,
+                   const LearningOptions& options) {
+  return isFixedObject(demo, entity, options) ? "world" : rigidBodyOf(demo, entity);
 }
 
 /// World, then one frame per moving rigid body (its object's first feature, else the object,
 /// else the hand TCP) in entity order; world last for the tie-breaking of the file comment.
-std::vector<std::string> referenceFrames(const Demonstration& demo) {
+std::vector<std::string> referenceFrames(const Demonstration& demo,
+                                         const LearningOptions& options) {
   std::vector<std::string> frames;
   std::vector<std::string> bodies;
   for (const std::string& entity : poseEntities(demo)) {
-    const std::string body = bodyOf(demo, entity);
+    const std::string body = bodyOf(demo, entity, options);
     if (body == "world" || std::find(bodies.begin(), bodies.end(), body) != bodies.end()) continue;
     const robot::SceneObject* object = demo.scene.findObject(entity);
     const bool take = !object || object->features.empty();
@@ -126,12 +149,19 @@ bool fitsNodes(const Candidate& c) {
          c.type == RegionType::kSphere;
 }
 
-void addCandidates(std::vector<Candidate>& out, const Demonstration& demo,
-                   const CandidateObject& object, const std::string& frame, const std::string& body,
+void addCandidates(std::vector<Candidate>& out, const CandidateObject& object,
+                   const std::string& frame, const std::string& body, const std::string& frame_body,
                    const LearningOptions& options) {
   for (const RegionType type : typesOf(object.quantity, options)) {
-    out.push_back({object, frame, type, body, frame == "world" ? "world" : bodyOf(demo, frame)});
+    out.push_back({object, frame, type, body, frame_body});
   }
+}
+
+/// Whether a hand TCP holds a scene object (whose own values then say the same and transfer to
+/// other grasps).
+bool holdsAnObject(const Demonstration& demo, const std::string& entity) {
+  return std::any_of(demo.scene.objects.begin(), demo.scene.objects.end(),
+                     [&](const robot::SceneObject& o) { return o.held_by == entity; });
 }
 
 /// Every candidate of the file comment, frames outer (world last), then objects.
@@ -141,22 +171,25 @@ std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
   std::vector<Candidate> out;
   constexpr Quantity kPoseQuantities[] = {Quantity::kPosition, Quantity::kAxisZ, Quantity::kAxisX,
                                           Quantity::kAxisY, Quantity::kVelocity};
-  for (const std::string& frame : referenceFrames(demo)) {
-    const std::string frame_body = frame == "world" ? "world" : bodyOf(demo, frame);
+  for (const std::string& frame : referenceFrames(demo, options)) {
+    const std::string frame_body = frame == "world" ? "world" : bodyOf(demo, frame, options);
     for (const std::string& entity : poseEntities(demo)) {
-      const std::string body = bodyOf(demo, entity);
-      if (body == "world" || body == frame_body || !varies(demos, entity, frame, options)) continue;
+      const std::string body = bodyOf(demo, entity, options);
+      if (body == "world" || body == frame_body || holdsAnObject(demo, entity) ||
+          !varies(demos, entity, frame, options)) {
+        continue;
+      }
       for (const Quantity quantity : kPoseQuantities) {
         if (quantity == Quantity::kVelocity && !options.velocity) continue;
-        addCandidates(out, demo, {entity, quantity}, frame, body, options);
+        addCandidates(out, {entity, quantity}, frame, body, frame_body, options);
       }
     }
     for (const auto& [sensor, readings] : demo.forces) {
-      addCandidates(out, demo, {sensor, Quantity::kForce}, frame, sensor, options);
+      addCandidates(out, {sensor, Quantity::kForce}, frame, sensor, frame_body, options);
     }
   }
   for (const auto& [hand, values] : demo.joints) {
-    addCandidates(out, demo, {hand, Quantity::kJoints}, "world", hand, options);
+    addCandidates(out, {hand, Quantity::kJoints}, "world", hand, "world", options);
   }
   return out;
 }
@@ -188,8 +221,11 @@ std::vector<Eigen::VectorXd> rangeValues(const std::vector<Demonstration>& demos
   return values;
 }
 
-RegionFitOptions fitOptions(const LearningOptions& options, bool node) {
+/// The fit's options: node or arc padding; no inner bounds on positions (few demonstrations in
+/// a few places would make a ring of them), inner bounds on directions (a tilt is a ring).
+RegionFitOptions fitOptions(const LearningOptions& options, Quantity quantity, bool node) {
   RegionFitOptions fit;
+  if (quantity == Quantity::kPosition) fit.min_inner_fraction = 1.0;
   fit.padding = node ? std::max(options.padding, options.min_node_size) : options.padding;
   fit.angle_padding_deg = node ? std::max(options.angle_padding_deg, options.min_node_angle_deg)
                                : options.angle_padding_deg;
@@ -206,7 +242,7 @@ double referenceVolume(Learner& learner, const Candidate& c) {
   const auto values = wholeValues(learner.demos, c, learner.options);
   const double volume =
       fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
-                fitOptions(learner.options, false), learner.termination)
+                fitOptions(learner.options, c.object.quantity, false), learner.termination)
           .volume;
   learner.references.emplace(key, volume);
   return volume;
@@ -238,20 +274,35 @@ double recordedWorkspaceVolume(const std::vector<Demonstration>& demos, double m
   return (box.sizes().array() + 2 * margin).prod();
 }
 
-/// The fitted candidate with its ratios when it is informative.
-std::optional<Scored> score(Learner& learner, const Candidate& c,
-                            const std::vector<Eigen::VectorXd>& values, bool node) {
-  Scored s{&c, fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
-                         fitOptions(learner.options, node), learner.termination)};
-  if (!std::isfinite(s.fit.volume)) return std::nullopt;
+/// The candidate fitted to `values`, with its ratios.
+Scored fitted(Learner& learner, const Candidate& c, const std::vector<Eigen::VectorXd>& values,
+              bool node) {
+  Scored s{&c,
+           fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
+                     fitOptions(learner.options, c.object.quantity, node), learner.termination)};
   const double reference = referenceVolume(learner, c);
   s.workspace_ratio = s.fit.volume / workspaceVolume(learner, c);
   s.sweep_ratio = reference > 0 ? s.fit.volume / reference : 1.0;
-  const LearningOptions& o = learner.options;
-  const bool invariant = isDirectionCone(c) && s.workspace_ratio <= o.max_invariant_ratio;
-  if (s.workspace_ratio > o.max_workspace_ratio) return std::nullopt;
-  if (s.sweep_ratio > o.max_sweep_ratio && !invariant) return std::nullopt;
   return s;
+}
+
+/// The criterion of the file comment.
+bool isInformative(const Learner& learner, const Scored& s) {
+  const LearningOptions& o = learner.options;
+  if (!std::isfinite(s.fit.volume) || s.workspace_ratio > o.max_workspace_ratio) return false;
+  const bool invariant =
+      isDirectionCone(*s.candidate) && s.workspace_ratio <= o.max_invariant_ratio;
+  return s.sweep_ratio <= o.max_sweep_ratio || invariant;
+}
+
+/// Every k-th value, at most kMaxScreenValues of them, and the last.
+std::vector<Eigen::VectorXd> thinned(const std::vector<Eigen::VectorXd>& values) {
+  if (values.size() <= kMaxScreenValues) return values;
+  const std::size_t stride = (values.size() + kMaxScreenValues - 1) / kMaxScreenValues;
+  std::vector<Eigen::VectorXd> out;
+  for (std::size_t i = 0; i < values.size(); i += stride) out.push_back(values[i]);
+  if ((values.size() - 1) % stride != 0) out.push_back(values.back());
+  return out;
 }
 
 /// The world direction of an axis candidate at the first sample.
@@ -324,14 +375,18 @@ std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner,
     if (node && !fitsNodes(c)) continue;
     if (std::find(still.begin(), still.end(), c.body) != still.end()) continue;
     ++report.candidates;
-    if (auto s = score(learner, c, rangeValues(learner.demos, c, ranges, learner.options), node)) {
-      scored.push_back(std::move(*s));
-    }
+    Scored s =
+        fitted(learner, c, thinned(rangeValues(learner.demos, c, ranges, learner.options)), node);
+    if (isInformative(learner, s)) scored.push_back(std::move(s));
   }
   const int limit = node ? learner.options.max_per_node : learner.options.max_per_arc;
   std::vector<strategy::DomainConstraint> constraints;
-  for (const Scored& s : keepInformative(learner.demos.front(), std::move(scored), limit,
-                                         learner.options.max_axes_per_body)) {
+  for (const Scored& kept : keepInformative(learner.demos.front(), std::move(scored), limit,
+                                            learner.options.max_axes_per_body)) {
+    // Screened on a thinned sample; written as fitted to every value.
+    const Scored s =
+        fitted(learner, *kept.candidate,
+               rangeValues(learner.demos, *kept.candidate, ranges, learner.options), node);
     constraints.push_back(constraintOf(s));
     report.constraints.push_back({strategy::toShortString(constraints.back()), s.fit.volume,
                                   s.workspace_ratio, s.sweep_ratio});
@@ -490,7 +545,7 @@ void checkSameEntities(const std::vector<Demonstration>& demos) {
       if (!hasFrame(demo, entity)) {
         refuse(demo, "the demonstration lacks an entity of " + first.name, "entity", entity);
       }
-      if (bodyOf(demo, entity) != bodyOf(first, entity)) {
+      if (rigidBodyOf(demo, entity) != rigidBodyOf(first, entity)) {
         refuse(demo, "the entity is held differently than in " + first.name, "entity", entity);
       }
     }

@@ -149,6 +149,13 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
     ASSERT_NE(opening, nullptr) << k;
     EXPECT_EQ(opening->region.frame, "Cup.opening") << k;
   }
+  // Neither the recorded but fixed Table nor the hands holding the objects are constrained.
+  for (const auto& arc : graph.arcs) {
+    for (const auto& c : arc.constraints) {
+      EXPECT_NE(c.object.substr(0, 5), "Table") << strategy::toShortString(c);
+      EXPECT_NE(c.object.front(), 'H') << strategy::toShortString(c);
+    }
+  }
   // Durations cover the demonstrated ones.
   for (std::size_t k = 0; k < graph.arcs.size(); ++k) {
     for (const auto& keys : demos.keyframes) {

@@ -97,6 +97,10 @@ inline Demonstration pourDemo(const std::string& name, const Eigen::Vector3d& cu
         demo.poses["H1"].push_back(blend(h1));
       }
       demo.poses["H2"].push_back(blend(h2));
+      // The fixed table is recorded too, with sensor noise.
+      demo.poses["Table"].push_back(
+          {table.pose.translation() + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)),
+           Eigen::Quaterniond::Identity()});
     }
     t += steps * kDt;
     keyframes.push_back(t);

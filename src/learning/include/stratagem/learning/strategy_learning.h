@@ -9,7 +9,8 @@
 ///
 /// Candidates (constrained object x quantity x reference frame x region type):
 /// - objects: every pose entity of the demonstrations (constrained_values.h) that moves — not
-///   a fixed scene object (no pose channels, not held) — with position (box, sphere, cylinder;
+///   a fixed scene object (not held, and without pose channels or staying within the still
+///   thresholds in the demonstration) — with position (box, sphere, cylinder;
 ///   solid cones only with LearningOptions::position_cones: near its apex a cone is a sliver
 ///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone) and velocity
 ///   (box, sphere, cylinder, cone; unless LearningOptions::velocity is off); every hand G<n>
@@ -18,13 +19,18 @@
 ///   its holder), one frame: its object's first feature, else the object, else the hand TCP
 ///   (features are the symbolic frames a scene defines so that strategies transfer). Fixed
 ///   objects are the world's body. Joints are in the world frame only, forces in every frame;
-/// - left out: an entity in a frame on its own rigid body, and an entity whose pose in the
+/// - left out: a hand TCP that holds an object (the object's values say the same and
+///   transfer to other grasps), an entity in a frame on its own rigid body, and an entity
+///   whose pose in the
 ///   frame does not vary over the whole demonstrations (moves less than
 ///   LearningOptions::still_distance and turns less than still_angle_deg).
 ///
 /// Values: the segment's values of all demonstrations together, each in its own frames (a cup
 /// moved between demonstrations moves its frame). Each candidate is fitted with fitRegion,
-/// padded by LearningOptions::padding / angle_padding_deg.
+/// padded by LearningOptions::padding / angle_padding_deg, positions without inner bounds (a
+/// few demonstrations in a few places would give a ring through them). Candidates are screened
+/// on at most 300 of the segment's values (evenly strided); the kept ones are fitted again to
+/// every value, so that they hold on every training sample.
 ///
 /// The informativeness criterion. For a fitted region of volume V:
 /// - the sweep ratio V / V_all, V_all the volume of the same type fitted to the values of the
@@ -39,13 +45,13 @@
 /// tightly over the whole task (the cup upright) constrains every segment although the segment
 /// does not differ from the rest; a position does not (a path in few demonstrations is always
 /// thin, and that is no constraint).
-/// Per (rigid body, quantity) — two axes of one body that point the same way count as one, and
-/// so do a position of body A in a frame on B and one of B in a frame on A —
-/// the candidate of smallest V / W is kept, at most max_axes_per_body axes per body (two fix
-/// its rotation), and of those at most max_per_arc (max_per_node) per arc (node), the smallest
-/// first. Ties (V / W equal to 6 digits, as one region in two frames of one rotation): for
-/// directions the world frame first (gravity: "upright"), for the rest the object frames first
-/// (they transfer to other scenes), then the earlier object.
+/// Per (rigid body, quantity) — two axes of one body that point the same way (within 5 degrees)
+/// count as one, and so do a position of body A in a frame on B and one of B in a frame on A — the
+/// candidate of smallest V / W is kept, at most max_axes_per_body axes per body (two fix its
+/// rotation), and of those at most max_per_arc (max_per_node) per arc (node), the smallest first.
+/// Ties (V / W equal to 6 digits, as one region in two frames of one rotation): for directions the
+/// world frame first (gravity: "upright"), for the rest the object frames first (they transfer to
+/// other scenes), then the earlier object.
 ///
 /// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
 /// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg (one
@@ -83,7 +89,7 @@ struct LearningOptions {
   double min_node_angle_deg = 5.0;        ///< least angle padding of node regions
   double workspace_margin = 0.1;          ///< grows the workspace box on each side
   double max_workspace_ratio = 0.1;       ///< largest V / W of an informative region
-  double max_sweep_ratio = 0.25;          ///< largest V / V_all of an informative region
+  double max_sweep_ratio = 0.33;          ///< largest V / V_all of an informative region
   double max_invariant_ratio = 0.01;      ///< largest V / W of a direction cone held throughout
   int max_per_arc = 3;                    ///< constraints kept per arc, >= 0
   int max_per_node = 2;                   ///< constraints kept per node, >= 0
@@ -91,10 +97,10 @@ struct LearningOptions {
   bool position_cones = false;            ///< fit solid cones to positions too
   bool velocity = true;                   ///< learn velocity constraints
   double duration_margin = 0.25;          ///< relative widening of the duration bounds, >= 0
-  double still_distance = 0.005;          ///< a TCP or pose moving less is still
-  double still_angle_deg = 2.0;           ///< a TCP, pose or joint turning less is still
-  double move_distance = 0.02;            ///< a TCP moving more moves
-  double move_angle_deg = 5.0;            ///< a TCP or joint turning more moves
+  double still_distance = 0.01;           ///< a TCP or pose moving less is still
+  double still_angle_deg = 5.0;           ///< a TCP, pose or joint turning less is still
+  double move_distance = 0.03;            ///< a TCP moving more moves
+  double move_angle_deg = 10.0;           ///< a TCP or joint turning more moves
   ConstrainedValueOptions values;         ///< velocity window
   std::uint64_t seed = 1;                 ///< seed of the region fits
 };
