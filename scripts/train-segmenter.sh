@@ -5,6 +5,12 @@
 # is first trained with the last HOLDOUT demonstrations of each strategy held out and scored on
 # them (keyframe F1 within 0.2 s), then trained on all of them and written.
 #
+# Feature options: demo-gen's sensor noise (1 mm, 0.5 deg, 0.005 rad, 0.2 N per component)
+# gives still entities windowed rates up to ~0.035 m/s, ~0.3 rad/s, ~0.3 rad/s and ~5 N/s, so
+# the still thresholds sit above them (an entity that only jitters is not "moving"; forces
+# are noise alone there), the pause speed above the positional noise rate, and the rates are
+# taken over a wider window (0.15 s each side).
+#
 # Usage: scripts/train-segmenter.sh [STRATAGEM_EXECUTABLE]
 #   (default: build/stratagem; N=10, HOLDOUT=3, OUT=data/models/segmenter.json from the
 #   environment; KEEP=DIR keeps the demonstrations in DIR)
@@ -40,9 +46,12 @@ for name in pour_in slide grasp; do
   held+=("${files[@]:count-holdout}")
 done
 
+features=(--still-speed 0.05 --pause-speed 0.04 --still-angular-speed 0.5 --still-joint-speed 0.5
+  --still-force-rate 10 --half-window 0.15)
+
 echo "== held-out evaluation (${#train[@]} trained, ${#held[@]} held out)"
 "$stratagem" learn-segmenter "${train[@]}" "${held[@]}" --holdout "${#held[@]}" \
-  -o "$work/holdout_model.json"
+  -o "$work/holdout_model.json" "${features[@]}"
 echo "== shipped model (all ${#train[@]} + ${#held[@]} demonstrations)"
 mkdir -p "$(dirname "$out")"
-"$stratagem" learn-segmenter "${train[@]}" "${held[@]}" -o "$out"
+"$stratagem" learn-segmenter "${train[@]}" "${held[@]}" -o "$out" "${features[@]}"
