@@ -177,7 +177,7 @@ RegisteredCommand addLearnEval(CLI::App& app) {
       "Monte Carlo IoU and volume ratio of the learned constraint of the same object and\n"
       "quantity on the same arc (node), arcs matched by order when the node counts agree\n"
       "(matched = true constraints with a learned match; when the node counts differ, true nodes\n"
-      "map to the learned nodes nearest in time); the share of the held-out\n"
+      "map in order to the learned nodes nearest in time); the share of the held-out\n"
       "demonstrations' samples inside the learned constraints (coverage); the share of --scenes\n"
       "placements of --plan-scene in which the learned strategy plans and the plan satisfies\n"
       "the TRUE strategy (plan_ok, as `check`); the alignment and learning time.\n"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -107,27 +108,39 @@ ConstraintMatch bestMatch(const strategy::DomainConstraint& truth,
   return match;
 }
 
-/// The learned node of each true node: by order when the counts agree; else the learned node
-/// whose aligned time in the first training demonstration is nearest the true node's true
-/// time (start to start, end to end). Empty when the times do not fit the nodes or two true
-/// nodes would share a learned one.
+/// The learned node of each true node: by order when the counts agree; else the increasing
+/// assignment (start to start, end to end) that minimises the summed distance between each
+/// true node's true time and its learned node's aligned time in the first training
+/// demonstration (dynamic programming). Empty when the times do not fit the nodes or there
+/// are fewer learned nodes than true ones.
 std::vector<int> nodeMap(std::size_t true_nodes, std::size_t learned_nodes,
                          const std::vector<double>& true_times,
                          const std::vector<double>& aligned_times) {
-  if (true_times.size() != true_nodes || aligned_times.size() != learned_nodes) return {};
+  if (true_times.size() != true_nodes || aligned_times.size() != learned_nodes ||
+      learned_nodes < true_nodes || true_nodes < 2)
+    return {};
   std::vector<int> map(true_nodes);
-  for (std::size_t i = 0; i < true_nodes; ++i) {
-    std::size_t nearest = 0;
-    for (std::size_t j = 1; j < learned_nodes; ++j)
-      if (std::abs(aligned_times[j] - true_times[i]) <
-          std::abs(aligned_times[nearest] - true_times[i]))
-        nearest = j;
-    map[i] = true_nodes == learned_nodes ? static_cast<int>(i) : static_cast<int>(nearest);
+  if (true_nodes == learned_nodes) {
+    for (std::size_t i = 0; i < true_nodes; ++i) map[i] = static_cast<int>(i);
+    return map;
   }
-  map.front() = 0;
-  map.back() = static_cast<int>(learned_nodes) - 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  // best[i][j]: least cost of true nodes 0..i with node i on learned node j; from[i][j] its j'.
+  std::vector<std::vector<double>> best(true_nodes, std::vector<double>(learned_nodes, inf));
+  std::vector<std::vector<std::size_t>> from(true_nodes, std::vector<std::size_t>(learned_nodes));
+  best[0][0] = std::abs(aligned_times[0] - true_times[0]);
   for (std::size_t i = 1; i < true_nodes; ++i)
-    if (map[i] <= map[i - 1]) return {};
+    for (std::size_t j = i; j < learned_nodes; ++j)
+      for (std::size_t k = i - 1; k < j; ++k)
+        if (best[i - 1][k] + std::abs(aligned_times[j] - true_times[i]) < best[i][j]) {
+          best[i][j] = best[i - 1][k] + std::abs(aligned_times[j] - true_times[i]);
+          from[i][j] = k;
+        }
+  std::size_t j = learned_nodes - 1;
+  for (std::size_t i = true_nodes; i-- > 0;) {
+    map[i] = static_cast<int>(j);
+    if (i > 0) j = from[i][j];
+  }
   return map;
 }
 
