@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include <unistd.h>
+
 #include "commands.h"
 #include "stratagem/core/error.h"
 #include "stratagem/strategy/hierarchy.h"
@@ -54,6 +56,18 @@ StrategyFiles loadStrategyFiles(const std::filesystem::path& strategy,
       robot::RobotModel::load(chosenFile(robot, loaded.robot, "robot", strategy), {package_paths});
   auto world = robot::loadScene(chosenFile(scene, loaded.scene, "scene", strategy));
   return {std::move(loaded), std::move(expanded), std::move(model), std::move(world)};
+}
+
+void showProgressLine(const std::string& text) {
+  if (isatty(STDERR_FILENO) != 0) {
+    std::cerr << "\r" << text << "\033[K" << std::flush;  // the rest of the old line erased
+  } else {
+    std::cerr << text << "\n";
+  }
+}
+
+void clearProgressLine() {
+  if (isatty(STDERR_FILENO) != 0) std::cerr << "\r\033[K" << std::flush;
 }
 
 std::string formatSeconds(double seconds) {

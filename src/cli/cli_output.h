@@ -33,6 +33,13 @@ StrategyFiles loadStrategyFiles(const std::filesystem::path& strategy,
                                 const std::optional<std::filesystem::path>& scene,
                                 const std::vector<std::filesystem::path>& package_paths);
 
+/// Shows `text` as the progress of long work on stderr: on a terminal it replaces the line shown
+/// before, otherwise it is printed as a line of its own (a log keeps every step).
+void showProgressLine(const std::string& text);
+
+/// Clears the progress line on a terminal (nothing otherwise), before the results are printed.
+void clearProgressLine();
+
 /// Seconds as the shortest text that reads back to the same double ("0.5", "12", "inf").
 std::string formatSeconds(double seconds);
 

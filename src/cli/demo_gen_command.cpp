@@ -1,6 +1,5 @@
 // `stratagem demo-gen`: synthetic human-like demonstrations of a strategy, with their truth.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -31,15 +30,7 @@ struct DemoGenCommandOptions {
 void showProgress(const demos::DemoProgress& p) {
   const std::string text = fmt::format("demonstration {}/{} (attempt {}) {:.1f} s", p.demo + 1,
                                        p.count, p.attempt + 1, p.elapsed_s);
-  if (isatty(STDERR_FILENO) != 0) {
-    std::cerr << "\r" << text << "   " << std::flush;
-  } else {
-    std::cerr << text << "\n";
-  }
-}
-
-void clearProgress() {
-  if (isatty(STDERR_FILENO) != 0) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  showProgressLine(text);
 }
 
 /// Bad option values are bad input (exit 2), not misuse.
@@ -67,7 +58,7 @@ int runDemoGen(DemoGenCommandOptions options) {
   const std::vector<learning::Demonstration> made = demos::generateDemonstrations(
       files.robot, files.scene, files.expanded, options.generator, showProgress);
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - began;
-  clearProgress();
+  clearProgressLine();
   double seconds = 0;
   std::size_t samples = 0;
   for (const auto& demo : made) {

@@ -1,6 +1,5 @@
 // `stratagem learn-eval`: learning scored against a known truth (demos/learn_eval.h).
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <fstream>
@@ -37,15 +36,7 @@ void showProgress(const demos::LearnEvalProgress& p) {
   const std::string who = p.train > 0 ? fmt::format(" (n = {})", p.train) : "";
   const std::string text =
       fmt::format("{}{} {}/{} {:.1f} s", p.stage, who, p.step + 1, p.steps, p.elapsed_s);
-  if (isatty(STDERR_FILENO) != 0) {
-    std::cerr << "\r" << text << "          " << std::flush;
-  } else {
-    std::cerr << text << "\n";
-  }
-}
-
-void clearProgress() {
-  if (isatty(STDERR_FILENO) != 0) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  showProgressLine(text);
 }
 
 /// Bad option values are bad input (exit 2), not misuse.
@@ -159,7 +150,7 @@ int runLearnEval(const LearnEvalCommandOptions& options) {
   const learning::SegmenterModel segmenter = learning::loadSegmenter(options.segmenter);
   const demos::LearnEvalResult result = demos::evaluateLearning(
       files.expanded, files.robot, files.scene, plan_scene, segmenter, options.eval, showProgress);
-  clearProgress();
+  clearProgressLine();
   printTable(result, files.loaded.name);
   if (options.json) writeJson(result, options, files.loaded.name);
   return kExitOk;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "region_spec_oracle.h"
 #include "stratagem/constraints/box_region.h"
 #include "stratagem/constraints/cone_region.h"
 #include "stratagem/constraints/cylinder_region.h"
@@ -27,36 +28,7 @@ using Points = std::vector<Eigen::Vector3d>;
 
 // ---- the constraints module's view of a fitted region ----------------------------------------
 
-constraints::RegionShape shapeOf(RegionType type) {
-  switch (type) {
-    case RegionType::kBox:
-      return constraints::RegionShape::kBox;
-    case RegionType::kSphere:
-      return constraints::RegionShape::kSphere;
-    case RegionType::kCylinder:
-      return constraints::RegionShape::kCylinder;
-    case RegionType::kCone:
-      return constraints::RegionShape::kCone;
-  }
-  throw UsageError("unknown region type");
-}
-
-/// The region spec of a region as written (degrees to radians), as a strategy loader makes it.
-constraints::RegionSpec specOf(const strategy::Region& region) {
-  constraints::RegionSpec spec;
-  spec.shape = shapeOf(region.type);
-  const double scale = region.box_in_degrees ? degToRad(1) : 1.0;
-  spec.min = Eigen::Map<const Eigen::VectorXd>(region.min.data(),
-                                               static_cast<Eigen::Index>(region.min.size())) *
-             scale;
-  spec.max = Eigen::Map<const Eigen::VectorXd>(region.max.data(),
-                                               static_cast<Eigen::Index>(region.max.size())) *
-             scale;
-  spec.radius = region.radius;
-  spec.z = region.z;
-  spec.half_angle = {degToRad(region.half_angle_deg.lo), degToRad(region.half_angle_deg.hi)};
-  return spec;
-}
+using test::specOf;
 
 /// A reference-frame value in the fitted region's frame, by the constraints module's frame change.
 Eigen::Vector3d inRegion(const strategy::Region& region, Quantity quantity,

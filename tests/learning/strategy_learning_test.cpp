@@ -8,6 +8,7 @@
 #include <random>
 
 #include "pour_demonstrations.h"
+#include "region_spec_oracle.h"
 #include "stratagem/constraints/frame_change.h"
 #include "stratagem/constraints/region_spec.h"
 #include "stratagem/core/error.h"
@@ -25,36 +26,10 @@ using test::minimumJerk;
 using test::pourDemos;
 using test::sceneObject;
 
-constraints::RegionShape shapeOf(RegionType type) {
-  switch (type) {
-    case RegionType::kBox:
-      return constraints::RegionShape::kBox;
-    case RegionType::kSphere:
-      return constraints::RegionShape::kSphere;
-    case RegionType::kCylinder:
-      return constraints::RegionShape::kCylinder;
-    case RegionType::kCone:
-      return constraints::RegionShape::kCone;
-  }
-  throw UsageError("unknown region type");
-}
-
 /// The constraints module's region of a written region (degrees to radians).
 std::shared_ptr<const constraints::Region> regionOf(const strategy::DomainConstraint& c,
                                                     int dimension) {
-  constraints::RegionSpec spec;
-  spec.shape = shapeOf(c.region.type);
-  const double scale = c.region.box_in_degrees ? degToRad(1) : 1.0;
-  spec.min = Eigen::Map<const Eigen::VectorXd>(c.region.min.data(),
-                                               static_cast<Eigen::Index>(c.region.min.size())) *
-             scale;
-  spec.max = Eigen::Map<const Eigen::VectorXd>(c.region.max.data(),
-                                               static_cast<Eigen::Index>(c.region.max.size())) *
-             scale;
-  spec.radius = c.region.radius;
-  spec.z = c.region.z;
-  spec.half_angle = {degToRad(c.region.half_angle_deg.lo), degToRad(c.region.half_angle_deg.hi)};
-  return constraints::makeRegion(spec, c.quantity, dimension);
+  return constraints::makeRegion(test::specOf(c.region), c.quantity, dimension);
 }
 
 /// How many of the values (in the constraint's frame) lie outside its region.
