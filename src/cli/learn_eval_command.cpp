@@ -202,6 +202,8 @@ RegisteredCommand addLearnEval(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--planner", e.planner, "Planner of the new scenes")->capture_default_str();
   cmd->add_option("--segmenter", options->segmenter, "Segmenter model JSON")->capture_default_str();
+  cmd->add_flag("--true-keyframes", e.true_keyframes,
+                "Learn from the true keyframes (bypass the segmenter: constraint learning alone)");
   cmd->add_option("--json", options->json, "Write stratagem.learn-eval/1 JSON here");
   addPlannerParameters(cmd, e.parameters);
   cmd->add_option("--package-path", options->package_paths,

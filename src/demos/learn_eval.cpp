@@ -203,7 +203,12 @@ void scoreCoverage(const Context& context, const std::vector<Demonstration>& hel
     const std::vector<Demonstration> one = withoutKeyframes({held_out[d]});
     std::vector<std::vector<double>> keyframes;
     try {
-      keyframes = learning::alignDemonstrations(context.segmenter, one, alignment).keyframes;
+      keyframes = context.options.true_keyframes
+                      ? std::vector<std::vector<double>>{*held_out[d].keyframes}
+                      : learning::alignDemonstrations(context.segmenter, one, alignment).keyframes;
+      if (static_cast<int>(keyframes.front().size()) != row.nodes) {
+        throw InputError({}, "a node count other than the learned one", "keyframes");
+      }
     } catch (const InputError&) {
       ++row.coverage_skipped;  // too few peaks for the learned node count
       continue;
@@ -279,16 +284,20 @@ LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration
   const std::vector<Demonstration> withheld = withoutKeyframes(truths);
   context.report("learning", train, 0, 1);
   const Clock::time_point began = Clock::now();
-  const learning::Alignment alignment =
-      learning::alignDemonstrations(context.segmenter, withheld, {});
+  std::vector<std::vector<double>> keyframes;
+  if (context.options.true_keyframes) {
+    for (const Demonstration& demo : truths) keyframes.push_back(*demo.keyframes);
+  } else {
+    keyframes = learning::alignDemonstrations(context.segmenter, withheld, {}).keyframes;
+  }
   learning::LearnedStrategy learned =
-      learning::learnStrategy(withheld, alignment.keyframes, context.options.learning);
+      learning::learnStrategy(withheld, keyframes, context.options.learning);
   row.learning_s = secondsSince(began);
   row.learned = std::move(learned.strategy);
   row.nodes = static_cast<int>(row.learned.nodes.size());
-  scoreKeyframes(truths, alignment.keyframes, context.options.keyframe_margin_s, row);
+  scoreKeyframes(truths, keyframes, context.options.keyframe_margin_s, row);
   row.node_map = nodeMap(context.truth.nodes.size(), row.learned.nodes.size(),
-                         *truths.front().keyframes, alignment.keyframes.front());
+                         *truths.front().keyframes, keyframes.front());
   matchConstraints(context.truth, row.learned, truths.front(), context.options.overlap, row);
   scoreCoverage(context, held_out, row);
   scorePlanning(context, scenes, row);

@@ -60,6 +60,23 @@ TEST(LearnEvalCliTest, ScoresEachTrainingCountInATableAndJson) {
   EXPECT_GT(row["learning_s"].get<double>(), 0.0);
 }
 
+TEST(LearnEvalCliTest, TrueKeyframesBypassTheSegmenter) {
+  const TempDir dir;
+  const std::filesystem::path json = dir.path() / "eval.json";
+  const RunResult run = runStratagem("learn-eval '" + kSequential +
+                                     "' --train 2 --held-out 1 --scenes 0 --seed 3 "
+                                     "--iou-samples 2000 --true-keyframes --json '" +
+                                     json.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const nlohmann::json row = nlohmann::json::parse(readFile(json))["rows"][0];
+  // The learned chain has the true nodes at the true times, so every keyframe matches at once.
+  EXPECT_EQ(row["nodes"], row["true_nodes"]);
+  EXPECT_EQ(row["keyframes"]["matched"], row["keyframes"]["true"]);
+  EXPECT_DOUBLE_EQ(row["keyframes"]["timing_error_s"].get<double>(), 0.0);
+  EXPECT_EQ(row["coverage"]["skipped_demos"], 0);
+  EXPECT_GT(row["coverage"]["samples"].get<int>(), 100);
+}
+
 TEST(LearnEvalCliTest, BadInputExitsTwo) {
   const TempDir dir;
   const RunResult zero = runStratagem("learn-eval '" + kSequential + "' --train 0,1");

@@ -53,8 +53,11 @@ struct LearnEvalOptions {
   double scene_yaw_deg = kDefaultPlacementYawDeg;  ///< and its yaw, >= 0
   /// The demonstrations (count and seed are set from the options above).
   DemoGenOptions generator;
-  learning::LearningOptions learning;      ///< how the strategy is learned
-  learning::OverlapOptions overlap;        ///< Monte Carlo IoU samples and seed
+  learning::LearningOptions learning;  ///< how the strategy is learned
+  learning::OverlapOptions overlap;    ///< Monte Carlo IoU samples and seed
+  /// Learn from the true keyframes instead of the segmenter's alignment, for the training and
+  /// the held-out demonstrations alike: the figures then measure constraint learning alone.
+  bool true_keyframes = false;
   std::string planner = "tdcsp-birrt";     ///< planner of the new scenes
   planning::PlannerParameters parameters;  ///< its parameters (the seed varies per scene)
 };
