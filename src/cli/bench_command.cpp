@@ -7,6 +7,7 @@
 #include <iostream>
 #include <thread>
 
+#include "cli_output.h"
 #include "commands.h"
 #include "stratagem/core/error.h"
 #include "stratagem/experiments/bench_report.h"
@@ -62,11 +63,7 @@ experiments::BenchOptions runnerOptions(const BenchCommandOptions& options) {
     throw InputError({}, "must be 0 (one per core) or more", "--threads",
                      std::to_string(options.threads));
   }
-  try {
-    planning::checkParameters(options.parameters);
-  } catch (const UsageError& e) {
-    throw InputError({}, e.what(), "planner parameters");
-  }
+  checkAsInput([&] { planning::checkParameters(options.parameters); }, "planner parameters");
   experiments::BenchOptions runner;
   runner.runs = options.runs;
   runner.baseline_runs = options.baseline_runs;

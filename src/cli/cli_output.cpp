@@ -58,6 +58,14 @@ StrategyFiles loadStrategyFiles(const std::filesystem::path& strategy,
   return {std::move(loaded), std::move(expanded), std::move(model), std::move(world)};
 }
 
+void checkAsInput(const std::function<void()>& check, const std::string& key) {
+  try {
+    check();
+  } catch (const UsageError& e) {
+    throw InputError({}, e.what(), key);
+  }
+}
+
 void showProgressLine(const std::string& text) {
   if (isatty(STDERR_FILENO) != 0) {
     std::cerr << "\r" << text << "\033[K" << std::flush;  // the rest of the old line erased

@@ -33,6 +33,11 @@ StrategyFiles loadStrategyFiles(const std::filesystem::path& strategy,
                                 const std::optional<std::filesystem::path>& scene,
                                 const std::vector<std::filesystem::path>& package_paths);
 
+/// Runs a library's check of options (one that throws UsageError), turning its complaint into
+/// bad input named `key` (InputError, exit 2): options out of range on the command line are
+/// the user's input, not a programming error.
+void checkAsInput(const std::function<void()>& check, const std::string& key);
+
 /// Shows `text` as the progress of long work on stderr: on a terminal it replaces the line shown
 /// before, otherwise it is printed as a line of its own (a log keeps every step).
 void showProgressLine(const std::string& text);

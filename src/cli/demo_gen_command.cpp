@@ -37,11 +37,7 @@ void showProgress(const demos::DemoProgress& p) {
 void checkOptions(const DemoGenCommandOptions& options) {
   if (options.generator.count < 1)
     throw InputError({}, "must be at least 1", "--n", std::to_string(options.generator.count));
-  try {
-    demos::checkDemoGenOptions(options.generator);
-  } catch (const UsageError& e) {
-    throw InputError({}, e.what(), "demo-gen options");
-  }
+  checkAsInput([&] { demos::checkDemoGenOptions(options.generator); }, "demo-gen options");
 }
 
 int runDemoGen(DemoGenCommandOptions options) {

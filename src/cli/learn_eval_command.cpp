@@ -41,11 +41,7 @@ void showProgress(const demos::LearnEvalProgress& p) {
 
 /// Bad option values are bad input (exit 2), not misuse.
 void checkOptions(const LearnEvalCommandOptions& options) {
-  try {
-    demos::checkLearnEvalOptions(options.eval);
-  } catch (const UsageError& e) {
-    throw InputError({}, e.what(), "learn-eval options");
-  }
+  checkAsInput([&] { demos::checkLearnEvalOptions(options.eval); }, "learn-eval options");
 }
 
 std::string share(int part, int whole) {

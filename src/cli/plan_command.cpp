@@ -52,11 +52,7 @@ void checkOptions(const PlanOptions& options) {
     throw InputError({}, "unknown planner (known: tdcsp-birrt, tdcsp-rrt, birrt, ompl-projected)",
                      "--planner", options.planner);
   }
-  try {
-    planning::checkParameters(options.parameters);
-  } catch (const UsageError& e) {
-    throw InputError({}, e.what(), "planner parameters");
-  }
+  checkAsInput([&] { planning::checkParameters(options.parameters); }, "planner parameters");
 }
 
 }  // namespace

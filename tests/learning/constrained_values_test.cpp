@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "pour_demonstrations.h"
+
 #include "stratagem/core/error.h"
 #include "stratagem/core/pose.h"
 
@@ -12,26 +14,15 @@ namespace {
 
 constexpr double kDt = 0.01;
 
-robot::SceneObject cylinder(const std::string& name, double length) {
-  robot::SceneObject object;
-  object.name = name;
-  object.shape.kind = robot::CollisionShape::Kind::kCylinder;
-  object.shape.size = Eigen::Vector3d(0.04, length, 0);
-  object.features["opening"] =
-      Pose{Eigen::Vector3d(0, 0, length / 2), Eigen::Vector3d::Zero()}.toIsometry();
-  return object;
-}
-
 /// A fixed Cup turned 90 degrees about x at (1, 0, 0); a Bottle held by H1 at a grasp 5 cm along
 /// the TCP's z axis and turned 90 degrees about y; H1 moves along x at 0.5 m/s, turned 90 degrees
 /// about z; a hand G1 closing; a force sensor F1 in the frame of H1.
 Demonstration scene() {
   Demonstration demo;
   demo.name = "scene_demo";
-  robot::SceneObject cup = cylinder("Cup", 0.1);
+  robot::SceneObject cup = test::sceneObject("Cup", 0.1, "");
   cup.pose = Pose{Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(90, 0, 0)}.toIsometry();
-  robot::SceneObject bottle = cylinder("Bottle", 0.25);
-  bottle.held_by = "H1";
+  robot::SceneObject bottle = test::sceneObject("Bottle", 0.25, "H1");
   bottle.grasp = Pose{Eigen::Vector3d(0, 0, 0.05), Eigen::Vector3d(0, 90, 0)}.toIsometry();
   demo.scene.objects = {cup, bottle};
   demo.sensor_frames["F1"] = "H1";
