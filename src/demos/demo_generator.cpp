@@ -7,6 +7,7 @@
 
 #include "stratagem/core/error.h"
 #include "stratagem/core/termination.h"
+#include "stratagem/demos/region_margin.h"
 #include "stratagem/planning/shortcut.h"
 #include "stratagem/planning/strategy_planner.h"
 
@@ -59,6 +60,8 @@ void checkDemoGenOptions(const DemoGenOptions& options) {
   if (options.attempts < 1) throw UsageError("demo-gen: attempts must be at least 1");
   if (options.shortcut_attempts < 0)
     throw UsageError("demo-gen: shortcut attempts must be 0 (none) or more");
+  if (!(options.region_margin >= 0 && options.region_margin < 0.5))
+    throw UsageError("demo-gen: the region margin must lie in [0, 0.5)");
   const auto& names = planning::plannerNames();
   if (std::find(names.begin(), names.end(), options.planner) == names.end())
     throw UsageError("demo-gen: unknown planner " + options.planner);
@@ -79,6 +82,7 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
                                                             int index,
                                                             const DemoProgressCallback& progress) {
   checkDemoGenOptions(options);
+  const strategy::StrategyGraph narrowed = withRegionMargin(expanded, options.region_margin);
   const auto began = std::chrono::steady_clock::now();
   for (int attempt = 0; attempt < options.attempts; ++attempt) {
     if (progress) {
@@ -89,10 +93,10 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
     const std::uint64_t planner_seed = rng.next();
     robot::Scene placed =
         placedScene(scene, options.placement_jitter_m, rng, options.placement_yaw_deg, &robot);
-    const auto plan = planAttempt(robot, placed, expanded, options, planner_seed, rng);
+    const auto plan = planAttempt(robot, placed, narrowed, options, planner_seed, rng);
     if (!plan) continue;
     GeneratedDemonstration made;
-    made.motion = humanLikeMotion(robot, expanded, *plan, options.timing, rng);
+    made.motion = humanLikeMotion(robot, narrowed, *plan, options.timing, rng);
     made.demo = recordDemonstration(robot, placed, made.motion, options.noise,
                                     demoName(options.name, index, options.count), rng);
     made.scene = std::move(placed);

@@ -133,6 +133,28 @@ Eigen::VectorXd pointAt(const std::vector<Eigen::VectorXd>& path, const std::vec
   return path[k] + u * (path[k + 1] - path[k]);
 }
 
+/// The plan's own timing (proven to keep the strategy): its ticks, linearly between them,
+/// sampled every `period` seconds up to the last tick.
+HumanMotion planTimedMotion(const planning::Plan& plan, const std::vector<Tick>& events,
+                            double period) {
+  HumanMotion motion;
+  motion.human_share = 0;
+  for (const auto& [node, tick] : plan.node_ticks)
+    motion.node_times[node] = static_cast<double>(tick) * plan.tick_seconds;
+  const auto last = static_cast<double>(events.back());
+  for (long k = 0;; ++k) {
+    const double tick = std::min(static_cast<double>(k) * period / plan.tick_seconds, last);
+    const auto below = static_cast<std::size_t>(std::floor(tick));
+    const std::size_t above = std::min(below + 1, plan.configurations.size() - 1);
+    const double u = tick - static_cast<double>(below);
+    motion.times.push_back(tick * plan.tick_seconds);
+    motion.configurations.push_back(plan.configurations[below] +
+                                    u * (plan.configurations[above] - plan.configurations[below]));
+    if (tick >= last) break;
+  }
+  return motion;
+}
+
 }  // namespace
 
 void checkTimingOptions(const TimingOptions& o) {
@@ -188,32 +210,36 @@ HumanMotion humanLikeMotion(const robot::RobotModel& robot, const strategy::Stra
 
   EventTiming human{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
   EventTiming planned = human;
+  std::vector<double> fastest(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     human.pause[i] = rng.uniform(options.pause_min_s, options.pause_max_s);
     if (i == 0) continue;
     planned.segment[i] = static_cast<double>(events[i] - events[i - 1]) * plan.tick_seconds;
     const double warp = rng.uniform(options.warp_min, options.warp_max);
     const bool moves = length[events[i]] != length[events[i - 1]];
-    const double fastest =
-        moves ? fastestDuration(path, length, events[i - 1], events[i], robot.velocityLimits())
-              : 0.0;
+    if (moves)
+      fastest[i] = fastestDuration(path, length, events[i - 1], events[i], robot.velocityLimits());
     const double natural =
-        moves ? std::max(options.min_segment_s, fastest / options.peak_speed_fraction) : 0.0;
+        moves ? std::max(options.min_segment_s, fastest[i] / options.peak_speed_fraction) : 0.0;
     const double base = std::max(natural, planned.segment[i] / options.warp_min);
-    human.segment[i] = std::max(fastest, base * warp);
+    human.segment[i] = std::max(fastest[i], base * warp);
   }
 
   const double period = 1.0 / options.sample_rate_hz;
   HumanMotion motion;
   EventClock clock;
   EventTiming timing;
+  bool kept = false;
   for (const double weight : kBlendWeights) {
     timing = human.blended(planned, weight);
+    for (std::size_t i = 1; i < n; ++i) timing.segment[i] = std::max(timing.segment[i], fastest[i]);
     clock = clockOf(timing, period);
     motion.node_times = nodeTimes(plan, events, clock);
     motion.human_share = weight;
-    if (keepsTemporalConstraints(expanded, motion.node_times)) break;
+    kept = keepsTemporalConstraints(expanded, motion.node_times);
+    if (kept) break;
   }
+  if (!kept) return planTimedMotion(plan, events, period);
 
   const double end = clock.node[n - 1];
   std::size_t event = 1;

@@ -103,26 +103,26 @@ std::map<std::string, std::vector<double>> descriptorLevels(const Demonstration&
   return levels;
 }
 
-/// The first and last samples and every local maximum of `p` in between.
-std::vector<std::size_t> candidateSamples(const std::vector<double>& p) {
-  std::vector<std::size_t> samples{0};
-  for (std::size_t i = 1; i + 1 < p.size(); ++i)
-    if (p[i] >= p[i - 1] && p[i] > p[i + 1]) samples.push_back(i);
-  samples.push_back(p.size() - 1);
-  return samples;
-}
-
+/// The first and last samples and every event of probabilityPeaks in between, with its
+/// evidence (0 at the ends).
 Candidates candidates(const Demonstration& demo, const std::vector<double>& p,
+                      const KeyframeDetectionOptions& detection,
                       const std::map<std::string, std::vector<double>>& levels,
                       const std::vector<std::string>& names) {
   Candidates c;
-  c.samples = candidateSamples(p);
+  c.samples.push_back(0);
+  c.evidence.push_back(0.0);
+  for (const ProbabilityPeak& peak : probabilityPeaks(p, demo.times, detection)) {
+    c.samples.push_back(peak.sample);
+    c.evidence.push_back(logOdds(peak.probability));
+  }
+  c.samples.push_back(p.size() - 1);
+  c.evidence.push_back(0.0);
   const auto m = static_cast<Eigen::Index>(c.samples.size());
   c.levels = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(names.size()));
   for (Eigen::Index j = 0; j < m; ++j) {
     const std::size_t s = c.samples[static_cast<std::size_t>(j)];
     c.times.push_back(demo.times[s]);
-    c.evidence.push_back(j == 0 || j + 1 == m ? 0.0 : logOdds(p[s]));
     for (std::size_t d = 0; d < names.size(); ++d) {
       const auto it = levels.find(names[d]);
       if (it != levels.end()) c.levels(j, static_cast<Eigen::Index>(d)) = it->second[s];
@@ -300,7 +300,8 @@ Alignment alignDemonstrations(const SegmenterModel& model, const std::vector<Dem
   alignment.descriptor_names = descriptorNames(levels);
   std::vector<Candidates> all;
   for (std::size_t i = 0; i < demos.size(); ++i)
-    all.push_back(candidates(demos[i], probabilities[i], levels[i], alignment.descriptor_names));
+    all.push_back(candidates(demos[i], probabilities[i], options.detection, levels[i],
+                             alignment.descriptor_names));
 
   if (demos.size() == 1 && !options.nodes) {
     alignment.keyframes = alignment.detected;

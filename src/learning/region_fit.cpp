@@ -474,6 +474,9 @@ FittedRegion fitDirectionCone(Fit& fit, const Points& values) {
       best = tilted(start, run.x);
     }
   }
+  if (directionConeIn(fit, directions, Eigen::Matrix3d::Identity(), true).volume <=
+      fit.options.axis_aligned_slack * best_volume)
+    best = Eigen::Matrix3d::Identity();
   if (directionConeIn(fit, directions, best, true).flipped) best = reversed(best);
   const WrittenFrame frame = written(best, Eigen::Vector3d::Zero());
   const DirectionConeShape shape = directionConeIn(fit, directions, frame.rotation, false);
@@ -678,6 +681,8 @@ void checkRequest(RegionType type, Quantity quantity, std::size_t count,
   if (!(options.angle_padding_deg >= 0 && options.angle_padding_deg < kMaxAnglePaddingDeg)) {
     throw UsageError(what + "angle padding must lie in [0, 45) degrees");
   }
+  if (!(options.axis_aligned_slack >= 1))
+    throw UsageError(what + "axis_aligned_slack must be >= 1");
   if (!(options.min_inner_fraction >= 0 && options.min_inner_fraction <= 1)) {
     throw UsageError(what + "min_inner_fraction must lie in [0, 1]");
   }

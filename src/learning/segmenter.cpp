@@ -125,8 +125,19 @@ void checkModel(const SegmenterModel& model) {
     throw UsageError("segmenter model: names, mean, scale and weights do not fit its features");
 }
 
-bool isPeak(const std::vector<double>& p, std::size_t i, double threshold) {
-  return p[i] >= threshold && p[i] >= p[i - 1] && p[i] > p[i + 1];
+/// The sample of p[first..last] with the largest value; of several equal ones, the one nearest
+/// the middle time between the first and the last of them.
+std::size_t strongestSample(const std::vector<double>& p, const std::vector<double>& times,
+                            std::size_t first, std::size_t last) {
+  const double top = *std::max_element(p.begin() + static_cast<std::ptrdiff_t>(first),
+                                       p.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+  std::vector<std::size_t> tied;
+  for (std::size_t j = first; j <= last; ++j)
+    if (p[j] == top) tied.push_back(j);
+  const double middle = (times[tied.front()] + times[tied.back()]) / 2;
+  return *std::min_element(tied.begin(), tied.end(), [&](std::size_t x, std::size_t y) {
+    return std::abs(times[x] - middle) < std::abs(times[y] - middle);
+  });
 }
 
 // --- JSON ---------------------------------------------------------------------------------
@@ -261,16 +272,44 @@ std::vector<double> nodeProbabilities(const SegmenterModel& model, const Demonst
   return toVector(p);
 }
 
+std::vector<ProbabilityPeak> probabilityPeaks(const std::vector<double>& p,
+                                              const std::vector<double>& times,
+                                              const KeyframeDetectionOptions& options) {
+  if (p.size() != times.size())
+    throw UsageError("probabilityPeaks: the probabilities and times differ in length");
+  const std::size_t n = p.size();
+  std::vector<ProbabilityPeak> peaks;
+  std::size_t i = 1;
+  while (i + 1 < n) {
+    if (p[i] < options.threshold) {
+      if (p[i] >= p[i - 1] && p[i] > p[i + 1]) peaks.push_back({i, p[i]});
+      ++i;
+      continue;
+    }
+    std::size_t last = i;  // the run, merged over short dips below the threshold
+    for (std::size_t j = i; j + 1 < n; ++j) {
+      if (p[j] >= options.threshold)
+        last = j;
+      else if (times[j] - times[last] >= options.min_separation_seconds)
+        break;
+    }
+    const std::size_t strongest = strongestSample(p, times, i, last);
+    peaks.push_back({strongest, p[strongest]});
+    i = last + 1;
+  }
+  return peaks;
+}
+
 std::vector<double> detectKeyframes(const SegmenterModel& model, const Demonstration& demo,
                                     const KeyframeDetectionOptions& options) {
   const std::vector<double> p = nodeProbabilities(model, demo);
-  std::vector<std::size_t> peaks;
-  for (std::size_t i = 1; i + 1 < p.size(); ++i)
-    if (isPeak(p, i, options.threshold)) peaks.push_back(i);
-  std::stable_sort(peaks.begin(), peaks.end(), [&](auto a, auto b) { return p[a] > p[b]; });
+  std::vector<ProbabilityPeak> peaks = probabilityPeaks(p, demo.times, options);
+  std::erase_if(peaks, [&](const ProbabilityPeak& e) { return e.probability < options.threshold; });
+  std::stable_sort(peaks.begin(), peaks.end(),
+                   [](const auto& a, const auto& b) { return a.probability > b.probability; });
   std::vector<double> keyframes{demo.times.front(), demo.times.back()};
-  for (const std::size_t i : peaks) {
-    const double t = demo.times[i];
+  for (const ProbabilityPeak& peak : peaks) {
+    const double t = demo.times[peak.sample];
     const auto far = [&](double k) { return std::abs(t - k) >= options.min_separation_seconds; };
     if (std::all_of(keyframes.begin(), keyframes.end(), far)) keyframes.push_back(t);
   }

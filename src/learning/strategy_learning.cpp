@@ -10,6 +10,7 @@
 #include "stratagem/core/error.h"
 #include "stratagem/core/pose.h"
 #include "stratagem/learning/region_fit.h"
+#include "stratagem/learning/smoothing.h"
 
 namespace stratagem::learning {
 namespace {
@@ -323,15 +324,17 @@ bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) 
   return a.object.quantity == b.object.quantity;
 }
 
-/// The order of kept candidates: V / W (to 6 significant digits, so that one region in two
-/// frames of one rotation ties), then the world frame first for directions (gravity) and last
-/// for positions and the rest (object frames transfer to other scenes).
-std::pair<long long, int> rank(const Scored& s) {
-  constexpr double kDigits = 1e6;
+/// The order of kept candidates: V / W (in steps of 5% of it, so that one region in two frames
+/// of one rotation ties, and so do regions a hair of motion apart), then the world frame first for
+/// directions (gravity) and last for positions and the rest (object frames transfer to other
+/// scenes), then axis_z first (a cylinder's axis: the one "upright" speaks of).
+std::tuple<long long, int, int> rank(const Scored& s) {
+  constexpr double kStepsPerUnitLog = 20;  // exp(1 / 20) = 1.05
   const double ratio = std::max(s.workspace_ratio, 1e-300);
   const bool world = s.candidate->frame == "world";
   const bool direction = isDirectionCone(*s.candidate);
-  return {std::llround(std::log(ratio) * kDigits), world == direction ? 0 : 1};
+  return {std::llround(std::log(ratio) * kStepsPerUnitLog), world == direction ? 0 : 1,
+          s.candidate->object.quantity == Quantity::kAxisZ ? 0 : 1};
 }
 
 /// The informative ones, smallest V / W first, one per key, at most max_axes_per_body axes of
@@ -532,7 +535,8 @@ void checkOptions(const LearningOptions& o) {
                   o.max_invariant_ratio >= 0 && o.max_per_arc >= 0 && o.max_per_node >= 0 &&
                   o.max_axes_per_body >= 0 && o.duration_margin >= 0 && o.still_distance >= 0 &&
                   o.still_angle_deg >= 0 && o.move_distance >= o.still_distance &&
-                  o.move_angle_deg >= o.still_angle_deg;
+                  o.move_angle_deg >= o.still_angle_deg && o.smoothing_half_window_s >= 0 &&
+                  std::isfinite(o.smoothing_half_window_s);
   if (!ok) throw UsageError("learnStrategy: options out of range");
 }
 
@@ -582,12 +586,15 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
   const std::size_t count = keyframes.front().size();
   for (std::size_t d = 0; d < demos.size(); ++d) checkKeyframes(demos[d], keyframes[d], count);
   checkSameEntities(demos);
+  std::vector<Demonstration> smoothed;
+  for (const Demonstration& demo : demos)
+    smoothed.push_back(smoothedDemonstration(demo, options.smoothing_half_window_s));
 
-  Learner learner{demos,
+  Learner learner{smoothed,
                   options,
                   termination,
-                  allCandidates(demos, options),
-                  recordedWorkspaceVolume(demos, options.workspace_margin),
+                  allCandidates(smoothed, options),
+                  recordedWorkspaceVolume(smoothed, options.workspace_margin),
                   {}};
   LearnedStrategy learned;
   strategy::StrategyGraph& graph = learned.strategy;
@@ -615,7 +622,7 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
     arc.to = ids[k + 1];
     arc.duration = durationOf(keyframes, k, options.duration_margin);
     std::vector<std::string> still;
-    if (auto groups = movingGroups(demos, ranges, options)) {
+    if (auto groups = movingGroups(smoothed, ranges, options)) {
       arc.moving = groups->first;
       still = groups->second;
     }

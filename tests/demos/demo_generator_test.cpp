@@ -159,6 +159,18 @@ TEST(PlacedSceneTest, MovesTheObjectsOnTheTableWithinTheJitter) {
   EXPECT_THROW(placedScene(task.scene, -0.01, zero), UsageError);
 }
 
+TEST(DemoGeneratorTest, APathTooLongForHumanTimingKeepsThePlansTiming) {
+  // Seed 5 plans a pour-in whose second segment needs 10.6 s at the velocity limits with a
+  // minimum-jerk profile, past the arc's 10 s: no blend keeps the durations, so the motion is
+  // the plan's own tick timing, which is proven to keep them.
+  const Task task = loadTask("pour_in.yaml", "kitchen_demo.yaml");
+  const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 5), 0);
+  ASSERT_TRUE(made.has_value());
+  EXPECT_EQ(made->motion.human_share, 0.0);
+  expectValidDemonstration(task, *made);
+  EXPECT_TRUE(keepsTemporalConstraints(task.expanded, made->motion.node_times));
+}
+
 TEST(DemoGeneratorTest, SlideDemonstrationKeepsTheStrategyAtEverySample) {
   const Task task = loadTask("d2_1_slide.yaml", "kitchen.yaml");
   const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 3), 0);
@@ -182,7 +194,7 @@ TEST(DemoGeneratorTest, SlideDemonstrationKeepsTheStrategyAtEverySample) {
 
 TEST(DemoGeneratorTest, PourInDemonstrationKeepsTheStrategyAtEverySample) {
   const Task task = loadTask("pour_in.yaml", "kitchen_demo.yaml");
-  const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 5), 0);
+  const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 2), 0);
   ASSERT_TRUE(made.has_value());
   EXPECT_EQ(made->motion.human_share, 1.0);
   expectValidDemonstration(task, *made);

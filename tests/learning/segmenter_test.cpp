@@ -140,6 +140,50 @@ TEST(SegmenterTest, ProbabilitiesAreHigherAtKeyframesThanMidMove) {
   }
 }
 
+/// A probability series at kDt from `segments`: {seconds, value} runs one after another.
+struct ProbabilitySeries {
+  std::vector<double> times, p;
+};
+ProbabilitySeries series(const std::vector<std::pair<double, double>>& segments) {
+  ProbabilitySeries s;
+  for (const auto& [seconds, value] : segments) {
+    const auto samples = static_cast<int>(std::lround(seconds / kDt));
+    for (int i = 0; i < samples; ++i) {
+      s.times.push_back(static_cast<double>(s.times.size()) * kDt);
+      s.p.push_back(value);
+    }
+  }
+  return s;
+}
+
+TEST(SegmenterTest, APlateauWithDipsIsOneEventAtItsStrongestSample) {
+  // 1 s low, a plateau 1.00 .. 2.19 s whose noise gives it three local maxima and a dip
+  // below the threshold shorter than the separation, then low again.
+  ProbabilitySeries s = series({{1.0, 0.1}, {0.4, 0.8}, {0.1, 0.4}, {0.7, 0.75}, {1.0, 0.1}});
+  s.p[120] = 0.9;  // the strongest sample, off the middle
+  s.p[170] = 0.85;
+  const auto peaks = probabilityPeaks(s.p, s.times, KeyframeDetectionOptions{});
+  ASSERT_EQ(peaks.size(), 1u);
+  EXPECT_EQ(peaks[0].sample, 120u);
+  EXPECT_DOUBLE_EQ(peaks[0].probability, 0.9);
+}
+
+TEST(SegmenterTest, PlateausFartherApartThanTheSeparationAreTwoEvents) {
+  // Two flat plateaus 0.6 s apart (separation 0.5 s; each event at its plateau's middle), and
+  // a weak local maximum between them.
+  ProbabilitySeries s = series({{1.0, 0.1}, {0.3, 0.8}, {0.6, 0.1}, {0.3, 0.7}, {1.0, 0.1}});
+  s.p[150] = 0.3;
+  const auto peaks = probabilityPeaks(s.p, s.times, KeyframeDetectionOptions{});
+  ASSERT_EQ(peaks.size(), 3u);
+  EXPECT_NEAR(s.times[peaks[0].sample], 1.145, kDt);
+  EXPECT_DOUBLE_EQ(peaks[0].probability, 0.8);
+  EXPECT_EQ(peaks[1].sample, 150u);
+  EXPECT_DOUBLE_EQ(peaks[1].probability, 0.3);
+  EXPECT_NEAR(s.times[peaks[2].sample], 2.045, kDt);
+  EXPECT_DOUBLE_EQ(peaks[2].probability, 0.7);
+  EXPECT_THROW(probabilityPeaks(s.p, {0.0, 0.01}, KeyframeDetectionOptions{}), UsageError);
+}
+
 TEST(SegmenterTest, TrainingIsDeterministic) {
   const std::vector<Demonstration> demos = demonstrations(1, 3);
   const SegmenterModel a = trainSegmenter(demos);

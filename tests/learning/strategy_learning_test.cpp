@@ -13,6 +13,7 @@
 #include "stratagem/constraints/region_spec.h"
 #include "stratagem/core/error.h"
 #include "stratagem/core/pose.h"
+#include "stratagem/learning/smoothing.h"
 #include "stratagem/strategy/strategy_io.h"
 #include "temp_dir.h"
 
@@ -58,10 +59,12 @@ std::size_t nearest(const std::vector<double>& times, double t) {
   return best;
 }
 
-/// Every constraint of the strategy holds on every training sample of its arc or node.
+/// Every constraint of the strategy holds on every training sample of its arc or node, as the
+/// learner sees the samples (smoothed with the default half-window).
 void expectHoldsOnTraining(const strategy::StrategyGraph& graph, const Demos& demos) {
   for (std::size_t d = 0; d < demos.demos.size(); ++d) {
-    const Demonstration& demo = demos.demos[d];
+    const Demonstration demo =
+        smoothedDemonstration(demos.demos[d], LearningOptions{}.smoothing_half_window_s);
     const std::vector<double>& keys = demos.keyframes[d];
     for (std::size_t k = 0; k < graph.arcs.size(); ++k) {
       for (const auto& c : graph.arcs[k].constraints) {

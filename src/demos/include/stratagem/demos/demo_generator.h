@@ -41,6 +41,9 @@ struct DemoGenOptions {
   /// stays valid): RRT paths wander, a person's hand goes rather straight. 0 keeps the path.
   /// (On pour_in, 10x more attempts shorten the motion by about 10% at 6x the time.)
   int shortcut_attempts = 100;
+  /// The plan is made for withRegionMargin(strategy, region_margin): a person keeps clear of
+  /// the bounds of what is allowed (region_margin.h). In [0, 0.5); 0 plans the strategy itself.
+  double region_margin = 0.15;
 };
 
 /// Throws UsageError naming the option when one is out of range (the planner's parameters and
@@ -73,7 +76,8 @@ std::uint64_t demoSeed(std::uint64_t seed, int index, int attempt);
 
 /// Demonstration `index` (0-based, named NAME_01 for index 0, two digits or as many as the
 /// count needs): per attempt (seeded by demoSeed) a placed scene (placedScene with the robot
-/// check), a plan by options.planner from the scene's start configuration within budget_s,
+/// check), a plan by options.planner from the scene's start configuration within budget_s (of
+/// the strategy narrowed by options.region_margin),
 /// shortened by options.shortcut_attempts, re-timed (humanLikeMotion) and recorded
 /// (recordDemonstration). nullopt when every attempt failed to plan. Deterministic for a seed
 /// when every plan is found well within its budget (a plan cut short by the clock may differ).

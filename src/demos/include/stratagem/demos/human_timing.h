@@ -42,7 +42,8 @@ struct HumanMotion {
   std::vector<Eigen::VectorXd> configurations;  ///< the configuration at each sample time
   std::map<std::string, double> node_times;     ///< node id -> its time, seconds
   /// How much of the drawn human timing was kept: 1 when all of it; less when the strategy's
-  /// windows and durations required blending towards the plan's own timing (0: the plan's).
+  /// windows and durations required blending towards the plan's own timing (0: the plan's
+  /// segment durations, or the plan's tick timing itself when no blend kept them).
   double human_share = 1;
   /// The distinct node times in increasing order: the true keyframes.
   std::vector<double> keyframes() const;
@@ -66,7 +67,9 @@ double minimumJerk(double u);
 /// the end of the final rest, which is stretched onto the sample grid. When those node times break
 /// a window or duration of `expanded`, every drawn duration, pause and rest is blended towards the
 /// plan's timing (the plan's segment durations, no pauses) with weights 0.75, 0.5, 0.25 and 0 until
-/// they keep them (the plan's own times are proven). Between a pause's end and the next arrival the
+/// they keep them, no segment shorter than F_i. When none does, the motion is the plan's own
+/// timing (proven to keep them): its ticks, linearly in between, human_share 0 and no pauses.
+/// Otherwise, between a pause's end and the next arrival the
 /// configuration follows the path at arc length L_i s((t - departure) / T_i); it holds still
 /// otherwise. Throws UsageError when the plan is not solved or options are out of range.
 HumanMotion humanLikeMotion(const robot::RobotModel& robot, const strategy::StrategyGraph& expanded,

@@ -25,7 +25,8 @@
 ///   the normalised mean and the principal axes of the directions, both ways); half_angle
 ///   [a_min, a_max] their angles from it. A cone [a, b] about an axis is the cone
 ///   [180 - b, 180 - a] about the opposite one: the fit writes the one with a + b <= 180, a
-///   cap rather than a ring with a hole at its far end. Volume the solid angle
+///   cap rather than a ring with a hole at its far end. The cone about the frame's z axis is
+///   preferred within RegionFitOptions::axis_aligned_slack of the optimum. Volume the solid angle
 ///   2 pi (cos a_min - cos a_max), in steradians. With no direction at all the cone is the
 ///   whole sphere, [0, 180] degrees.
 /// - cone on positions: a solid cone with its apex at the offset. The apex is optimised
@@ -75,6 +76,12 @@ struct RegionFitOptions {
   /// An inner bound is kept only when the hole takes at least this fraction of the volume of
   /// the region without it; in [0, 1] (0 keeps every inner bound, 1 only exact shells).
   double min_inner_fraction = 0.1;
+  /// A direction cone about the frame's own z axis (or its opposite) is taken instead of the
+  /// optimised one when its solid angle is at most this many times the optimum's: a cone about
+  /// a named axis (in the world: gravity, "upright") is what a person means and transfers, while
+  /// the optimum leans towards where a few demonstrations happened to go. >= 1 (1: only when as
+  /// small).
+  double axis_aligned_slack = 1.5;
   /// Seed of the random point order of the enclosing-ball solver (the fit does not depend on
   /// it beyond rounding; the same seed gives the same fit).
   std::uint64_t seed = 1;

@@ -25,6 +25,8 @@
 ///   frame does not vary over the whole demonstrations (moves less than
 ///   LearningOptions::still_distance and turns less than still_angle_deg).
 ///
+/// Every demonstration is first smoothed (smoothedDemonstration with
+/// LearningOptions::smoothing_half_window_s), so that regions enclose the motion, not the noise.
 /// Values: the segment's values of all demonstrations together, each in its own frames (a cup
 /// moved between demonstrations moves its frame). Each candidate is fitted with fitRegion,
 /// padded by LearningOptions::padding / angle_padding_deg, positions without inner bounds (a
@@ -49,9 +51,10 @@
 /// count as one, and so do a position of body A in a frame on B and one of B in a frame on A — the
 /// candidate of smallest V / W is kept, at most max_axes_per_body axes per body (two fix its
 /// rotation), and of those at most max_per_arc (max_per_node) per arc (node), the smallest first.
-/// Ties (V / W equal to 6 digits, as one region in two frames of one rotation): for directions the
-/// world frame first (gravity: "upright"), for the rest the object frames first (they transfer to
-/// other scenes), then the earlier object.
+/// Ties (V / W equal in steps of 5%, as one region in two frames of one rotation): for directions
+/// the world frame first (gravity: "upright"), for the rest the object frames first (they transfer
+/// to other scenes), then axis_z before the other axes (a cylinder's axis), then the earlier
+/// object.
 ///
 /// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
 /// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg (one
@@ -84,7 +87,7 @@ struct LearningOptions {
   std::filesystem::path robot;            ///< default robot setup written (may be empty)
   std::filesystem::path scene;            ///< default scene written (may be empty)
   double padding = 0.005;                 ///< added to every region's outer bounds (m, m/s, N, rad)
-  double angle_padding_deg = 2.0;         ///< added to every cone's and angle box's bounds
+  double angle_padding_deg = 1.0;         ///< added to every cone's and angle box's bounds
   double min_node_size = 0.01;            ///< least padding of node regions (m, m/s, N, rad)
   double min_node_angle_deg = 5.0;        ///< least angle padding of node regions
   double workspace_margin = 0.1;          ///< grows the workspace box on each side
@@ -102,7 +105,10 @@ struct LearningOptions {
   double move_distance = 0.03;            ///< a TCP moving more moves
   double move_angle_deg = 10.0;           ///< a TCP or joint turning more moves
   ConstrainedValueOptions values;         ///< velocity window
-  std::uint64_t seed = 1;                 ///< seed of the region fits
+  /// Half-window of the moving average that filters sensor noise out of every demonstration
+  /// before any value is measured (smoothing.h), seconds, >= 0 (0: none).
+  double smoothing_half_window_s = 0.05;
+  std::uint64_t seed = 1;  ///< seed of the region fits
 };
 
 /// The node times that learning used for one demonstration.

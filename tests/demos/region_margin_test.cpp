@@ -1,0 +1,83 @@
+#include "stratagem/demos/region_margin.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "stratagem/core/error.h"
+
+namespace stratagem::demos {
+namespace {
+
+strategy::DomainConstraint constraintWith(strategy::Region region) {
+  strategy::DomainConstraint c;
+  c.object = "Cup";
+  c.region = std::move(region);
+  return c;
+}
+
+/// start -> end with one node constraint (a box and a cone) and arc constraints of each kind.
+strategy::StrategyGraph twoNodes() {
+  const double inf = std::numeric_limits<double>::infinity();
+  strategy::StrategyGraph graph;
+  graph.nodes.resize(2);
+  graph.nodes[0].id = "start";
+  graph.nodes[1].id = "end";
+  strategy::Region box;
+  box.min = {0.0, -inf, 1.0};
+  box.max = {1.0, 2.0, 1.0};
+  strategy::Region upright;
+  upright.type = strategy::RegionType::kCone;
+  upright.half_angle_deg = {0, 10};
+  graph.nodes[1].constraints = {constraintWith(box), constraintWith(upright)};
+  strategy::Region tilted = upright;
+  tilted.half_angle_deg = {60, 180};
+  strategy::Region cylinder;
+  cylinder.type = strategy::RegionType::kCylinder;
+  cylinder.radius = {0, 0.03};
+  cylinder.z = {0.02, 0.30};
+  strategy::Region shell;
+  shell.type = strategy::RegionType::kSphere;
+  shell.radius = {0.1, 0.2};
+  graph.arcs.resize(1);
+  graph.arcs[0].from = "start";
+  graph.arcs[0].to = "end";
+  graph.arcs[0].constraints = {constraintWith(tilted), constraintWith(cylinder),
+                               constraintWith(shell)};
+  return graph;
+}
+
+TEST(RegionMarginTest, NarrowsEveryBoundThatLimitsByTheFractionOfTheWidth) {
+  const strategy::StrategyGraph narrowed = withRegionMargin(twoNodes(), 0.1);
+  const auto& box = narrowed.nodes[1].constraints[0].region;
+  EXPECT_DOUBLE_EQ(box.min[0], 0.1);
+  EXPECT_DOUBLE_EQ(box.max[0], 0.9);
+  EXPECT_EQ(box.min[1], -std::numeric_limits<double>::infinity());  // unbounded: kept
+  EXPECT_DOUBLE_EQ(box.max[1], 2.0);
+  EXPECT_DOUBLE_EQ(box.min[2], 1.0);  // zero width: kept
+  EXPECT_DOUBLE_EQ(box.max[2], 1.0);
+  const auto& upright = narrowed.nodes[1].constraints[1].region;
+  EXPECT_DOUBLE_EQ(upright.half_angle_deg.lo, 0);  // an angle of 0 limits nothing
+  EXPECT_DOUBLE_EQ(upright.half_angle_deg.hi, 9);
+  const auto& arc = narrowed.arcs[0].constraints;
+  EXPECT_DOUBLE_EQ(arc[0].region.half_angle_deg.lo, 72);
+  EXPECT_DOUBLE_EQ(arc[0].region.half_angle_deg.hi, 180);  // 180 limits nothing
+  EXPECT_DOUBLE_EQ(arc[1].region.radius.lo, 0);
+  EXPECT_DOUBLE_EQ(arc[1].region.radius.hi, 0.027);
+  EXPECT_DOUBLE_EQ(arc[1].region.z.lo, 0.048);
+  EXPECT_DOUBLE_EQ(arc[1].region.z.hi, 0.272);
+  EXPECT_DOUBLE_EQ(arc[2].region.radius.lo, 0.11);
+  EXPECT_DOUBLE_EQ(arc[2].region.radius.hi, 0.19);
+}
+
+TEST(RegionMarginTest, ZeroKeepsTheStrategyAndAFractionOfHalfOrMoreIsRefused) {
+  const strategy::StrategyGraph graph = twoNodes();
+  const strategy::StrategyGraph same = withRegionMargin(graph, 0);
+  EXPECT_EQ(same.nodes[1].constraints[0].region, graph.nodes[1].constraints[0].region);
+  EXPECT_EQ(same.arcs[0].constraints[1].region, graph.arcs[0].constraints[1].region);
+  EXPECT_THROW(withRegionMargin(graph, 0.5), UsageError);
+  EXPECT_THROW(withRegionMargin(graph, -0.1), UsageError);
+}
+
+}  // namespace
+}  // namespace stratagem::demos
