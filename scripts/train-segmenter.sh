@@ -9,9 +9,9 @@
 # gives still entities windowed rates up to ~0.035 m/s, ~0.3 rad/s, ~0.3 rad/s and ~5 N/s, so
 # the still thresholds sit above them (an entity that only jitters is not "moving"; forces
 # are noise alone there), the pause speed above the positional noise rate, and the rates are
-# taken over a wider window (0.15 s each side). The context reaches 0.6 s each side (4 slices
-# 0.15 s apart), so that the model sees where a slow stretch begins and ends: with 0.3 s it
-# scored a held-out F1 about 0.1 lower.
+# taken over a wider window (0.15 s each side). The context reaches 0.75 s each side (5 slices
+# 0.15 s apart), so that the model sees where a slow stretch begins and ends: with the 0.3 s
+# of the default options it scored a held-out F1 of 0.59 against 0.77.
 #
 # Usage: scripts/train-segmenter.sh [STRATAGEM_EXECUTABLE]
 #   (default: build/stratagem; N=10, HOLDOUT=3, OUT=data/models/segmenter.json from the
@@ -49,7 +49,7 @@ for name in pour_in slide grasp; do
 done
 
 features=(--still-speed 0.05 --pause-speed 0.04 --still-angular-speed 0.5 --still-joint-speed 0.5
-  --still-force-rate 10 --half-window 0.15 --context 4 --context-step 0.15)
+  --still-force-rate 10 --half-window 0.15 --context 5 --context-step 0.15)
 
 echo "== held-out evaluation (${#train[@]} trained, ${#held[@]} held out)"
 "$stratagem" learn-segmenter "${train[@]}" "${held[@]}" --holdout "${#held[@]}" \

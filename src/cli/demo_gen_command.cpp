@@ -86,11 +86,12 @@ RegisteredCommand addDemoGen(CLI::App& app) {
       "Per demonstration: the scene's fixed objects (not the table they stand on) are moved by\n"
       "up to --jitter in x and y and --yaw about the vertical; the strategy is planned there\n"
       "(--planner, seed derived from --seed and the index; another placement and seed when it\n"
-      "fails) with its regions narrowed by --region-margin of their width, as a person keeps clear of\n"
-      "the bounds (the motion still satisfies the strategy itself); the path shortened and "
-      "re-timed like a person's motion: minimum-jerk along the\n"
-      "path between consecutive nodes (speed zero at the nodes), durations time-warped, a pause\n"
-      "at each inner node, sampled at --rate. Recorded with noise: world poses of the TCPs H<n>\n"
+      "fails) with its cones \"within a° of an axis\" (a <= 90°) narrowed by --region-margin of\n"
+      "a, as a person keeps a cup well upright (the motion still satisfies the strategy itself);\n"
+      "the path shortened and re-timed like a person's motion: minimum-jerk along the path\n"
+      "between consecutive nodes (speed zero at the nodes), durations time-warped, a pause at\n"
+      "each inner node, sampled at --rate (the plan's own timing when no such timing keeps the\n"
+      "strategy's durations within the velocity limits). Recorded with noise: world poses of the TCPs H<n>\n"
       "and of every scene object, hand joints G<n>, sensor forces F<n> (noise only: no contact\n"
       "model). Writes DIR/NAME_01.csv + .yaml ... (FORMATS.md: scene inline, true `keyframes`:\n"
       "the node times). Same seed, same files (when every plan is found well within --budget).\n"
@@ -144,7 +145,8 @@ RegisteredCommand addDemoGen(CLI::App& app) {
                   "Shortcut attempts on the planned path (0: keep it as planned)")
       ->capture_default_str();
   cmd->add_option("--region-margin", g.region_margin,
-                  "Fraction of each region's width the demonstrations keep clear of, [0, 0.5)")
+                  "Fraction of each cap's angle (cone [0, a], a <= 90°) the demonstrations keep "
+                  "clear of, [0, 0.5)")
       ->capture_default_str();
   addPlannerParameters(cmd, g.parameters);
   cmd->add_option("--package-path", options->package_paths,

@@ -6,6 +6,7 @@
 
 #include "stratagem/core/error.h"
 #include "stratagem/learning/demonstration.h"
+#include "stratagem/planning/strategy_planner.h"
 #include "stratagem/robot/kinematics.h"
 #include "stratagem/strategy/hierarchy.h"
 #include "stratagem/strategy/strategy_io.h"
@@ -159,16 +160,31 @@ TEST(PlacedSceneTest, MovesTheObjectsOnTheTableWithinTheJitter) {
   EXPECT_THROW(placedScene(task.scene, -0.01, zero), UsageError);
 }
 
-TEST(DemoGeneratorTest, APathTooLongForHumanTimingKeepsThePlansTiming) {
-  // Seed 5 plans a pour-in whose second segment needs 10.6 s at the velocity limits with a
-  // minimum-jerk profile, past the arc's 10 s: no blend keeps the durations, so the motion is
-  // the plan's own tick timing, which is proven to keep them.
-  const Task task = loadTask("pour_in.yaml", "kitchen_demo.yaml");
-  const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 5), 0);
-  ASSERT_TRUE(made.has_value());
-  EXPECT_EQ(made->motion.human_share, 0.0);
-  expectValidDemonstration(task, *made);
-  EXPECT_TRUE(keepsTemporalConstraints(task.expanded, made->motion.node_times));
+TEST(HumanTimingTest, DurationsNoHumanTimingKeepsAreKeptAllTheSame) {
+  // Every arc of the slide is held to exactly the planned duration: pauses and time warping
+  // cannot keep that, so the timing falls back (blended fully to the plan's durations, or the
+  // plan's tick timing), and the motion still keeps the durations and the velocity limits.
+  Task task = loadTask("d2_1_slide.yaml", "kitchen.yaml");
+  planning::StrategyPlanOptions options;
+  options.parameters.seed = 4;
+  const planning::Plan plan = planning::planStrategy(
+      task.robot, task.scene, task.expanded, robot::startConfiguration(task.robot, task.scene),
+      options, Termination::timeBudget(60));
+  ASSERT_TRUE(plan.solved());
+  for (auto& arc : task.expanded.arcs) {
+    const double d =
+        static_cast<double>(plan.node_ticks.at(arc.to) - plan.node_ticks.at(arc.from)) *
+        plan.tick_seconds;
+    arc.duration = TimeUnion(d, d);
+  }
+  Rng rng(1);
+  const HumanMotion motion = humanLikeMotion(task.robot, task.expanded, plan, {}, rng);
+  EXPECT_EQ(motion.human_share, 0.0);
+  EXPECT_TRUE(keepsTemporalConstraints(task.expanded, motion.node_times, 1e-6));
+  const auto report = validation::validate(task.expanded, task.robot, task.scene,
+                                           asTrajectory(task, motion), samplesOnly());
+  EXPECT_TRUE(report.valid()) << validation::toString(report.violation->kind) << " "
+                              << report.violation->what;
 }
 
 TEST(DemoGeneratorTest, SlideDemonstrationKeepsTheStrategyAtEverySample) {

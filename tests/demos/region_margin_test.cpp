@@ -16,7 +16,8 @@ strategy::DomainConstraint constraintWith(strategy::Region region) {
   return c;
 }
 
-/// start -> end with one node constraint (a box and a cone) and arc constraints of each kind.
+/// start -> end with node constraints (a box and a cap of 10 degrees) and arc constraints (a
+/// ring of cone, a cylinder and a spherical shell).
 strategy::StrategyGraph twoNodes() {
   const double inf = std::numeric_limits<double>::infinity();
   strategy::StrategyGraph graph;
@@ -47,27 +48,18 @@ strategy::StrategyGraph twoNodes() {
   return graph;
 }
 
-TEST(RegionMarginTest, NarrowsEveryBoundThatLimitsByTheFractionOfTheWidth) {
-  const strategy::StrategyGraph narrowed = withRegionMargin(twoNodes(), 0.1);
-  const auto& box = narrowed.nodes[1].constraints[0].region;
-  EXPECT_DOUBLE_EQ(box.min[0], 0.1);
-  EXPECT_DOUBLE_EQ(box.max[0], 0.9);
-  EXPECT_EQ(box.min[1], -std::numeric_limits<double>::infinity());  // unbounded: kept
-  EXPECT_DOUBLE_EQ(box.max[1], 2.0);
-  EXPECT_DOUBLE_EQ(box.min[2], 1.0);  // zero width: kept
-  EXPECT_DOUBLE_EQ(box.max[2], 1.0);
-  const auto& upright = narrowed.nodes[1].constraints[1].region;
-  EXPECT_DOUBLE_EQ(upright.half_angle_deg.lo, 0);  // an angle of 0 limits nothing
-  EXPECT_DOUBLE_EQ(upright.half_angle_deg.hi, 9);
-  const auto& arc = narrowed.arcs[0].constraints;
-  EXPECT_DOUBLE_EQ(arc[0].region.half_angle_deg.lo, 72);
-  EXPECT_DOUBLE_EQ(arc[0].region.half_angle_deg.hi, 180);  // 180 limits nothing
-  EXPECT_DOUBLE_EQ(arc[1].region.radius.lo, 0);
-  EXPECT_DOUBLE_EQ(arc[1].region.radius.hi, 0.027);
-  EXPECT_DOUBLE_EQ(arc[1].region.z.lo, 0.048);
-  EXPECT_DOUBLE_EQ(arc[1].region.z.hi, 0.272);
-  EXPECT_DOUBLE_EQ(arc[2].region.radius.lo, 0.11);
-  EXPECT_DOUBLE_EQ(arc[2].region.radius.hi, 0.19);
+TEST(RegionMarginTest, NarrowsCapsOfAtMostAQuarterTurnAndNothingElse) {
+  const strategy::StrategyGraph graph = twoNodes();
+  strategy::StrategyGraph wide_cap = graph;
+  wide_cap.arcs[0].constraints[0].region.half_angle_deg = {0, 135};
+  const strategy::StrategyGraph narrowed = withRegionMargin(graph, 0.1);
+  EXPECT_DOUBLE_EQ(narrowed.nodes[1].constraints[1].region.half_angle_deg.lo, 0);
+  EXPECT_DOUBLE_EQ(narrowed.nodes[1].constraints[1].region.half_angle_deg.hi, 9);
+  EXPECT_EQ(narrowed.nodes[1].constraints[0].region, graph.nodes[1].constraints[0].region);
+  for (std::size_t k = 0; k < 3; ++k)  // a ring, a cylinder, a shell
+    EXPECT_EQ(narrowed.arcs[0].constraints[k].region, graph.arcs[0].constraints[k].region) << k;
+  EXPECT_EQ(withRegionMargin(wide_cap, 0.1).arcs[0].constraints[0].region,
+            wide_cap.arcs[0].constraints[0].region);
 }
 
 TEST(RegionMarginTest, ZeroKeepsTheStrategyAndAFractionOfHalfOrMoreIsRefused) {

@@ -41,8 +41,9 @@ struct DemoGenOptions {
   /// stays valid): RRT paths wander, a person's hand goes rather straight. 0 keeps the path.
   /// (On pour_in, 10x more attempts shorten the motion by about 10% at 6x the time.)
   int shortcut_attempts = 100;
-  /// The plan is made for withRegionMargin(strategy, region_margin): a person keeps clear of
-  /// the bounds of what is allowed (region_margin.h). In [0, 0.5); 0 plans the strategy itself.
+  /// The plan is made for withRegionMargin(strategy, region_margin): a person keeps a cup well
+  /// upright, clear of the allowed angle (region_margin.h). In [0, 0.5); 0 plans the strategy
+  /// itself.
   double region_margin = 0.15;
 };
 
