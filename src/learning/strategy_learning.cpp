@@ -324,17 +324,18 @@ bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) 
   return a.object.quantity == b.object.quantity;
 }
 
-/// The order of kept candidates: V / W (in steps of 5% of it, so that one region in two frames
-/// of one rotation ties, and so do regions a hair of motion apart), then the world frame first for
-/// directions (gravity) and last for positions and the rest (object frames transfer to other
-/// scenes), then axis_z first (a cylinder's axis: the one "upright" speaks of).
-std::tuple<long long, int, int> rank(const Scored& s) {
-  constexpr double kStepsPerUnitLog = 20;  // exp(1 / 20) = 1.05
+/// The order of kept candidates, smallest first: log(V / W), less log(1.1) for the preferred
+/// frame (the world for directions: gravity; an object frame for positions and the rest: they
+/// transfer to other scenes) and again for axis_z (a cylinder's axis: the one "upright" speaks
+/// of). A preferred candidate wins against one up to 10% (21% if both apply) smaller, so one
+/// region in two frames of one rotation, or regions a hair of motion apart, go the preferred way.
+double rank(const Scored& s) {
+  const double preference = std::log(1.1);
   const double ratio = std::max(s.workspace_ratio, 1e-300);
   const bool world = s.candidate->frame == "world";
   const bool direction = isDirectionCone(*s.candidate);
-  return {std::llround(std::log(ratio) * kStepsPerUnitLog), world == direction ? 0 : 1,
-          s.candidate->object.quantity == Quantity::kAxisZ ? 0 : 1};
+  return std::log(ratio) - (world == direction ? preference : 0.0) -
+         (s.candidate->object.quantity == Quantity::kAxisZ ? preference : 0.0);
 }
 
 /// The informative ones, smallest V / W first, one per key, at most max_axes_per_body axes of
@@ -462,7 +463,7 @@ TimeUnion durationOf(const std::vector<std::vector<double>>& keyframes, std::siz
     lo = std::min(lo, times[k + 1] - times[k]);
     hi = std::max(hi, times[k + 1] - times[k]);
   }
-  return TimeUnion(lo / (1 + margin), hi * (1 + margin));
+  return TimeUnion(lo / (1 + margin), hi);
 }
 
 enum class Motion { kStill, kMoving, kUnclear };

@@ -134,11 +134,17 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
       EXPECT_NE(c.object.front(), 'H') << strategy::toShortString(c);
     }
   }
-  // Durations cover the demonstrated ones.
+  // Durations cover the demonstrated ones: from the shortest less 10% to the longest.
   for (std::size_t k = 0; k < graph.arcs.size(); ++k) {
+    double shortest = 1e9, longest = 0;
     for (const auto& keys : demos.keyframes) {
       EXPECT_TRUE(graph.arcs[k].duration.contains(keys[k + 1] - keys[k])) << k;
+      shortest = std::min(shortest, keys[k + 1] - keys[k]);
+      longest = std::max(longest, keys[k + 1] - keys[k]);
     }
+    ASSERT_EQ(graph.arcs[k].duration.intervals().size(), 1u);
+    EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].lo, shortest / 1.1) << k;
+    EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].hi, longest) << k;
   }
   expectHoldsOnTraining(graph, demos);
 }
@@ -220,10 +226,16 @@ TEST(StrategyLearningTest, AStillObjectGivesATightConstraintAndAFreeOneNone) {
   }
   const LearnedStrategy learned = learnStrategy(demos, keyframes);
   const auto& second = learned.strategy.arcs[1].constraints;
-  const auto* lid = find(second, "Lid.opening", Quantity::kPosition);
-  if (!lid) lid = find(second, "Lid", Quantity::kPosition);
-  ASSERT_NE(lid, nullptr) << strategy::strategyYaml(learned.strategy);
-  EXPECT_EQ(lid->region.frame, "Box.opening");
+  // The Lid in a frame on the Box, or the Box in a frame on the Lid: one relation.
+  const strategy::DomainConstraint* relation = nullptr;
+  for (const char* object : {"Lid.opening", "Lid", "Box.opening", "Box"}) {
+    const auto* c = find(second, object, Quantity::kPosition);
+    if (c && !relation) relation = c;
+  }
+  ASSERT_NE(relation, nullptr) << strategy::strategyYaml(learned.strategy);
+  const bool lid = relation->object.starts_with("Lid");
+  EXPECT_EQ(relation->region.frame, lid ? "Box.opening" : "Lid.opening")
+      << strategy::toShortString(*relation);
   for (const auto& arc : learned.strategy.arcs) {
     for (const auto& c : arc.constraints) {
       EXPECT_NE(c.object.substr(0, 4), "Ball") << strategy::toShortString(c);

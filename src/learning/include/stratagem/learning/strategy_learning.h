@@ -51,10 +51,10 @@
 /// count as one, and so do a position of body A in a frame on B and one of B in a frame on A — the
 /// candidate of smallest V / W is kept, at most max_axes_per_body axes per body (two fix its
 /// rotation), and of those at most max_per_arc (max_per_node) per arc (node), the smallest first.
-/// Ties (V / W equal in steps of 5%, as one region in two frames of one rotation): for directions
-/// the world frame first (gravity: "upright"), for the rest the object frames first (they transfer
-/// to other scenes), then axis_z before the other axes (a cylinder's axis), then the earlier
-/// object.
+/// Preferences: for directions the world frame (gravity: "upright"), for the rest the object
+/// frames (they transfer to other scenes), and axis_z (a cylinder's axis) each count as 10% off
+/// V / W, so one region in two frames of one rotation, or regions a hair of motion apart, go the
+/// preferred way; then the earlier object.
 ///
 /// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
 /// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg (one
@@ -62,8 +62,10 @@
 /// spheres only (through a few points a cylinder fits a thin shell that says nothing more),
 /// no velocities (a node is an instant). `start` and `end` get none (the start is where the
 /// robot is).
-/// Durations: arc k allows [min / (1 + m), max * (1 + m)] of the demonstrated durations of
-/// segment k, m = duration_margin. `moving`: the hand TCPs H<n> and hands G<n> that move on the
+/// Durations: arc k allows [min / (1 + m), max] of the demonstrated durations of segment k,
+/// m = duration_margin: a robot may go faster than the demonstrator, but nothing shows that it
+/// may take longer than the slowest demonstration (a strategy's upper bounds are deadlines).
+/// `moving`: the hand TCPs H<n> and hands G<n> that move on the
 /// segment in every demonstration (TCP more than move_distance or move_angle_deg from where it
 /// was at the segment's start, joints more than move_angle_deg), the others being still in
 /// every demonstration (less than still_distance, still_angle_deg); when a group is neither,
@@ -99,7 +101,7 @@ struct LearningOptions {
   int max_axes_per_body = 2;              ///< axis constraints kept per body and arc or node, >= 0
   bool position_cones = false;            ///< fit solid cones to positions too
   bool velocity = true;                   ///< learn velocity constraints
-  double duration_margin = 0.25;          ///< relative widening of the duration bounds, >= 0
+  double duration_margin = 0.1;           ///< relative lowering of the duration lower bounds, >= 0
   double still_distance = 0.01;           ///< a TCP or pose moving less is still
   double still_angle_deg = 5.0;           ///< a TCP, pose or joint turning less is still
   double move_distance = 0.03;            ///< a TCP moving more moves
