@@ -11,17 +11,19 @@
 # are noise alone there), the pause speed above the positional noise rate, and the rates are
 # taken over a wider window (0.15 s each side). The context reaches 0.75 s each side (5 slices
 # 0.15 s apart), so that the model sees where a slow stretch begins and ends: with the 0.3 s
-# of the default options it scored a held-out F1 of 0.59 against 0.77.
+# of the default options it scored a held-out F1 of 0.59 against 0.77 (10 demonstrations of
+# each strategy). 20 of each, rather than 10, steady the model: with 10, small changes to
+# demo-gen moved the held-out F1 between 0.68 and 0.77.
 #
 # Usage: scripts/train-segmenter.sh [STRATAGEM_EXECUTABLE]
-#   (default: build/stratagem; N=10, HOLDOUT=3, OUT=data/models/segmenter.json from the
+#   (default: build/stratagem; N=20, HOLDOUT=6, OUT=data/models/segmenter.json from the
 #   environment; KEEP=DIR keeps the demonstrations in DIR)
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 stratagem=${1:-$root/build/stratagem}
-n=${N:-10}
-holdout=${HOLDOUT:-3}
+n=${N:-20}
+holdout=${HOLDOUT:-6}
 out=${OUT:-$root/data/models/segmenter.json}
 work=${KEEP:-$(mktemp -d)}
 [[ -n ${KEEP:-} ]] || trap 'rm -rf "$work"' EXIT

@@ -1,5 +1,7 @@
 #include "stratagem/demos/region_margin.h"
 
+#include <cmath>
+
 #include "stratagem/core/error.h"
 
 namespace stratagem::demos {
@@ -15,6 +17,10 @@ void narrow(std::vector<strategy::DomainConstraint>& constraints, double fractio
     if (region.type == strategy::RegionType::kCone && angle.lo == 0 && angle.hi > 0 &&
         angle.hi <= kWidestNarrowedCapDeg)
       angle.hi *= 1 - fraction;
+    const bool round = region.type == strategy::RegionType::kCylinder ||
+                       region.type == strategy::RegionType::kSphere;
+    if (round && region.radius.lo == 0 && std::isfinite(region.radius.hi))
+      region.radius.hi *= 1 - fraction;
   }
 }
 

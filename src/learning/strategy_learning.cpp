@@ -466,8 +466,6 @@ TimeUnion durationOf(const std::vector<std::vector<double>>& keyframes, std::siz
   return TimeUnion(lo / (1 + margin), hi);
 }
 
-enum class Motion { kStill, kMoving, kUnclear };
-
 /// How far a group gets from where it was at the segment's start: metres and degrees.
 std::pair<double, double> excursion(const Demonstration& demo, const std::string& group,
                                     std::pair<std::size_t, std::size_t> range) {
@@ -490,16 +488,16 @@ std::pair<double, double> excursion(const Demonstration& demo, const std::string
   return {distance, angle};
 }
 
-Motion motionOf(const std::vector<Demonstration>& demos, const std::string& group,
-                const SampleRanges& ranges, const LearningOptions& options) {
-  bool all_still = true;
-  bool all_moving = true;
+/// Whether `group` moves on the segment (more than move_distance or move_angle_deg from where
+/// it was at the segment's start) in at least half of the demonstrations.
+bool movesInMost(const std::vector<Demonstration>& demos, const std::string& group,
+                 const SampleRanges& ranges, const LearningOptions& options) {
+  std::size_t moving = 0;
   for (std::size_t d = 0; d < demos.size(); ++d) {
     const auto [distance, angle] = excursion(demos[d], group, ranges[d]);
-    all_still = all_still && distance < options.still_distance && angle < options.still_angle_deg;
-    all_moving = all_moving && (distance > options.move_distance || angle > options.move_angle_deg);
+    if (distance > options.move_distance || angle > options.move_angle_deg) ++moving;
   }
-  return all_moving ? Motion::kMoving : all_still ? Motion::kStill : Motion::kUnclear;
+  return 2 * moving >= demos.size();
 }
 
 /// The hand TCPs H<n> and hands G<n> of the demonstrations.
@@ -512,17 +510,15 @@ std::vector<std::string> groupsOf(const Demonstration& demo) {
   return groups;
 }
 
-/// The moving groups of a segment and the still ones; nullopt when some group is unclear.
+/// The moving groups of a segment and the still ones (every other group); nullopt when the
+/// demonstrations have no group.
 std::optional<std::pair<std::vector<std::string>, std::vector<std::string>>> movingGroups(
     const std::vector<Demonstration>& demos, const SampleRanges& ranges,
     const LearningOptions& options) {
   std::vector<std::string> moving;
   std::vector<std::string> still;
-  for (const std::string& group : groupsOf(demos.front())) {
-    const Motion motion = motionOf(demos, group, ranges, options);
-    if (motion == Motion::kUnclear) return std::nullopt;
-    (motion == Motion::kMoving ? moving : still).push_back(group);
-  }
+  for (const std::string& group : groupsOf(demos.front()))
+    (movesInMost(demos, group, ranges, options) ? moving : still).push_back(group);
   if (moving.empty() && still.empty()) return std::nullopt;
   return std::make_pair(moving, still);
 }

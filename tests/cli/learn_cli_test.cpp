@@ -1,6 +1,7 @@
 // `stratagem learn` end to end: the strategy and report files, the summary, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "cli_test.h"
 #include "pour_demonstrations.h"
 #include "stratagem/learning/demonstration.h"
+#include "stratagem/strategy/strategy_io.h"
 
 namespace stratagem::test {
 namespace {
@@ -73,6 +75,41 @@ TEST(LearnCliTest, FindsTheKeyframesWithASegmenterModel) {
   EXPECT_GE(nodes, 2u);
   for (const auto& demo : json["demos"]) EXPECT_EQ(demo["keyframes"].size(), nodes);
   EXPECT_EQ(json["arcs"].size(), nodes - 1);
+}
+
+TEST(LearnCliTest, TheShippedSegmenterFindsTheNodesOfDemonstrationsMadeElsewhere) {
+  // Pour-like demonstrations built in code (task-space minimum-jerk moves without pauses, 50 Hz,
+  // the cup placed elsewhere each time), not by demo-gen, their keyframes withheld: the shipped
+  // model and the alignment find the true chain, and learning finds its constraints.
+  TempDir dir;
+  const Demos demos = pourDemos(4);
+  std::string args;
+  for (learning::Demonstration demo : demos.demos) {
+    demo.keyframes.reset();
+    args += " '" + learning::writeDemonstration(dir.path(), demo).string() + "'";
+  }
+  const auto strategy = dir.path() / "pour.yaml";
+  const auto report = dir.path() / "pour.json";
+  const RunResult run = runStratagem("learn" + args + " -o '" + strategy.string() + "' --report '" +
+                                     report.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json json = nlohmann::json::parse(readText(report));
+  for (std::size_t d = 0; d < demos.demos.size(); ++d) {
+    const auto found = json["demos"][d]["keyframes"].get<std::vector<double>>();
+    const std::vector<double>& truth = demos.keyframes[d];
+    ASSERT_EQ(found.size(), truth.size()) << d;
+    for (std::size_t k = 0; k < truth.size(); ++k) EXPECT_NEAR(found[k], truth[k], 0.3) << d;
+  }
+  const strategy::StrategyGraph learned = strategy::loadStrategy(strategy);
+  const auto has = [&](std::size_t arc, const std::string& object, const std::string& frame) {
+    const auto& constraints = learned.arcs.at(arc).constraints;
+    return std::any_of(constraints.begin(), constraints.end(), [&](const auto& c) {
+      return c.object == object && c.region.frame == frame;
+    });
+  };
+  EXPECT_TRUE(has(0, "Cup", "world"));  // upright
+  EXPECT_TRUE(has(2, "Bottle.opening", "Cup.opening"));
+  EXPECT_TRUE(has(3, "Bottle.opening", "Cup.opening"));
 }
 
 TEST(LearnCliTest, RefusesDemonstrationsWithoutKeyframesForTrueKeyframes) {

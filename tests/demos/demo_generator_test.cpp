@@ -210,7 +210,7 @@ TEST(DemoGeneratorTest, SlideDemonstrationKeepsTheStrategyAtEverySample) {
 
 TEST(DemoGeneratorTest, PourInDemonstrationKeepsTheStrategyAtEverySample) {
   const Task task = loadTask("pour_in.yaml", "kitchen_demo.yaml");
-  const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 2), 0);
+  const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 4), 0);
   ASSERT_TRUE(made.has_value());
   EXPECT_EQ(made->motion.human_share, 1.0);
   expectValidDemonstration(task, *made);

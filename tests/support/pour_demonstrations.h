@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -115,12 +116,16 @@ struct Demos {
   std::vector<std::vector<double>> keyframes;
 };
 
-/// n pour-like demonstrations, the cup placed at other places, other speeds.
+/// n (1 to 6) pour-like demonstrations, the cup placed at other places, other speeds.
 inline Demos pourDemos(int n) {
-  const std::vector<Eigen::Vector3d> cups = {
-      {0.55, -0.1, 0.95}, {0.62, 0.05, 0.98}, {0.5, 0.12, 0.93}, {0.58, -0.02, 1.0}};
-  const std::vector<Eigen::Vector3d> bottles = {
-      {0.3, 0.35, 1.0}, {0.35, 0.4, 1.05}, {0.28, 0.3, 0.98}, {0.32, 0.38, 1.02}};
+  const std::vector<Eigen::Vector3d> cups = {{0.55, -0.1, 0.95},  {0.62, 0.05, 0.98},
+                                             {0.5, 0.12, 0.93},   {0.58, -0.02, 1.0},
+                                             {0.52, -0.05, 0.97}, {0.6, 0.1, 0.94}};
+  const std::vector<Eigen::Vector3d> bottles = {{0.3, 0.35, 1.0},   {0.35, 0.4, 1.05},
+                                                {0.28, 0.3, 0.98},  {0.32, 0.38, 1.02},
+                                                {0.34, 0.32, 0.99}, {0.29, 0.42, 1.03}};
+  if (n < 1 || n > static_cast<int>(cups.size()))
+    throw std::invalid_argument("pourDemos: n must lie in [1, 6]");
   Demos out;
   for (int d = 0; d < n; ++d) {
     const double pace = 1.0 + 0.15 * d;

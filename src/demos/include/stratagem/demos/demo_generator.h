@@ -42,8 +42,8 @@ struct DemoGenOptions {
   /// (On pour_in, 10x more attempts shorten the motion by about 10% at 6x the time.)
   int shortcut_attempts = 100;
   /// The plan is made for withRegionMargin(strategy, region_margin): a person keeps a cup well
-  /// upright, clear of the allowed angle (region_margin.h). In [0, 0.5); 0 plans the strategy
-  /// itself.
+  /// upright, clear of the allowed angle, and likewise for radii (region_margin.h). In [0, 0.5); 0
+  /// plans the strategy itself.
   double region_margin = 0.15;
 };
 

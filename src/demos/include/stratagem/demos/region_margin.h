@@ -1,24 +1,26 @@
 #pragma once
-/// @file A person's margin: people keep a cup well upright rather than at the edge of what is
-/// allowed. The planner's paths ride on region boundaries (projection lands there), so
-/// demonstrations planned for the strategy itself tilt a cup to exactly the allowed angle, and
-/// any region learned from them (which encloses them, and their sensor noise) pokes out of the
-/// truth. Planning a copy of the strategy whose "within a° of the axis" cones are narrower gives
-/// demonstrations that keep clear of those bounds, as a person's would, and still satisfy the
-/// true strategy (each narrowed region lies inside the true one).
+/// @file A person's margin: people keep a cup well upright, and a bottle's opening well over
+/// the cup's, rather than at the edge of what is allowed. The planner's paths ride on region
+/// boundaries (projection lands there), so demonstrations planned for the strategy itself tilt
+/// a cup to exactly the allowed angle, and any region learned from them (which encloses them,
+/// and their sensor noise) pokes out of the truth. Planning a copy of the strategy whose
+/// "within a of an axis or a point" regions are narrower gives demonstrations that keep clear
+/// of those bounds, as a person's would, and still satisfy the true strategy (each narrowed
+/// region lies inside the true one).
 ///
 /// Only such caps are narrowed: an arc's region and the regions of its end nodes must keep a
 /// common part, and narrowing other bounds breaks that (a descent whose arc allows heights down
 /// to the node's target height, fingers closing from a joint bound, a node tilted to 130° in an
-/// arc that allows 135°).
+/// arc that allows 135°). Caps narrowed by one factor stay nested when they were.
 
 #include "stratagem/strategy/strategy_graph.h"
 
 namespace stratagem::demos {
 
-/// `strategy` with every cone of its node and arc constraints whose half-angle is [0, a] with
-/// 0 < a <= 90 degrees narrowed to [0, (1 - fraction) a]. Everything else is kept. Throws
-/// UsageError for a fraction outside [0, 0.5).
+/// `strategy` with, in its node and arc constraints, every cone whose half-angle is [0, a] with
+/// 0 < a <= 90 degrees narrowed to [0, (1 - fraction) a], and every cylinder and sphere whose
+/// radius is [0, r] (r finite) narrowed to [0, (1 - fraction) r]. Everything else is kept.
+/// Throws UsageError for a fraction outside [0, 0.5).
 strategy::StrategyGraph withRegionMargin(strategy::StrategyGraph strategy, double fraction);
 
 }  // namespace stratagem::demos

@@ -65,11 +65,11 @@
 /// Durations: arc k allows [min / (1 + m), max] of the demonstrated durations of segment k,
 /// m = duration_margin: a robot may go faster than the demonstrator, but nothing shows that it
 /// may take longer than the slowest demonstration (a strategy's upper bounds are deadlines).
-/// `moving`: the hand TCPs H<n> and hands G<n> that move on the
-/// segment in every demonstration (TCP more than move_distance or move_angle_deg from where it
-/// was at the segment's start, joints more than move_angle_deg), the others being still in
-/// every demonstration (less than still_distance, still_angle_deg); when a group is neither,
-/// `moving` is left unset (every group may move).
+/// `moving`: the hand TCPs H<n> and hands G<n> that move on the segment in at least half of
+/// the demonstrations (TCP more than move_distance or move_angle_deg from where it was at the
+/// segment's start, joints more than move_angle_deg); every other group is held still (a hand
+/// that only starts early in a few demonstrations, because their node times are a little off,
+/// is not one that the task moves).
 
 #include <cstdint>
 #include <filesystem>
@@ -90,7 +90,7 @@ struct LearningOptions {
   std::filesystem::path scene;            ///< default scene written (may be empty)
   double padding = 0.005;                 ///< added to every region's outer bounds (m, m/s, N, rad)
   double angle_padding_deg = 1.0;         ///< added to every cone's and angle box's bounds
-  double min_node_size = 0.01;            ///< least padding of node regions (m, m/s, N, rad)
+  double min_node_size = 0.005;           ///< least padding of node regions (m, m/s, N, rad)
   double min_node_angle_deg = 5.0;        ///< least angle padding of node regions
   double workspace_margin = 0.1;          ///< grows the workspace box on each side
   double max_workspace_ratio = 0.1;       ///< largest V / W of an informative region
@@ -101,7 +101,7 @@ struct LearningOptions {
   int max_axes_per_body = 2;              ///< axis constraints kept per body and arc or node, >= 0
   bool position_cones = false;            ///< fit solid cones to positions too
   bool velocity = true;                   ///< learn velocity constraints
-  double duration_margin = 0.1;           ///< relative lowering of the duration lower bounds, >= 0
+  double duration_margin = 0.05;          ///< relative lowering of the duration lower bounds, >= 0
   double still_distance = 0.01;           ///< a TCP or pose moving less is still
   double still_angle_deg = 5.0;           ///< a TCP, pose or joint turning less is still
   double move_distance = 0.03;            ///< a TCP moving more moves
