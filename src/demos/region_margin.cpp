@@ -17,6 +17,10 @@ void narrow(std::vector<strategy::DomainConstraint>& constraints, double fractio
     if (region.type == strategy::RegionType::kCone && angle.lo == 0 && angle.hi > 0 &&
         angle.hi <= kWidestNarrowedCapDeg)
       angle.hi *= 1 - fraction;
+    if (region.type == strategy::RegionType::kCone && angle.lo > 0 && angle.hi > angle.lo) {
+      const double cut = fraction * (angle.hi - angle.lo);  // a ring: a tilt between two angles
+      angle = {angle.lo + cut, angle.hi - cut};
+    }
     const bool round = region.type == strategy::RegionType::kCylinder ||
                        region.type == strategy::RegionType::kSphere;
     if (round && region.radius.lo == 0 && std::isfinite(region.radius.hi))

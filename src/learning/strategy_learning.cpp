@@ -455,6 +455,9 @@ SampleRanges nodeRanges(const std::vector<Demonstration>& demos,
   return ranges;
 }
 
+/// The least width of a learned duration, seconds (a few ticks of a planner).
+constexpr double kMinDurationWidthSeconds = 0.05;
+
 TimeUnion durationOf(const std::vector<std::vector<double>>& keyframes, std::size_t k,
                      double margin) {
   double lo = infinityOf<double>();
@@ -463,7 +466,8 @@ TimeUnion durationOf(const std::vector<std::vector<double>>& keyframes, std::siz
     lo = std::min(lo, times[k + 1] - times[k]);
     hi = std::max(hi, times[k + 1] - times[k]);
   }
-  return TimeUnion(lo / (1 + margin), hi);
+  // One demonstration gives one duration: a planner on a tick grid needs some width.
+  return TimeUnion(lo / (1 + margin), std::max(hi, lo + kMinDurationWidthSeconds));
 }
 
 /// How far a group gets from where it was at the segment's start: metres and degrees.

@@ -48,7 +48,7 @@ strategy::StrategyGraph twoNodes() {
   return graph;
 }
 
-TEST(RegionMarginTest, NarrowsCapsOfAtMostAQuarterTurnAndRoundRegionsAboutTheirCentre) {
+TEST(RegionMarginTest, NarrowsCapsRingsAndRoundRegionsAboutTheirCentre) {
   const strategy::StrategyGraph graph = twoNodes();
   strategy::StrategyGraph wide_cap = graph;
   wide_cap.arcs[0].constraints[0].region.half_angle_deg = {0, 135};
@@ -57,8 +57,9 @@ TEST(RegionMarginTest, NarrowsCapsOfAtMostAQuarterTurnAndRoundRegionsAboutTheirC
   EXPECT_DOUBLE_EQ(narrowed.nodes[1].constraints[1].region.half_angle_deg.hi, 9);
   EXPECT_EQ(narrowed.nodes[1].constraints[0].region, graph.nodes[1].constraints[0].region);
   const auto& arc = narrowed.arcs[0].constraints;
-  EXPECT_EQ(arc[0].region, graph.arcs[0].constraints[0].region);  // a ring
-  EXPECT_DOUBLE_EQ(arc[1].region.radius.lo, 0);                   // a cylinder about an axis
+  EXPECT_DOUBLE_EQ(arc[0].region.half_angle_deg.lo, 72);  // a ring [60, 180]
+  EXPECT_DOUBLE_EQ(arc[0].region.half_angle_deg.hi, 168);
+  EXPECT_DOUBLE_EQ(arc[1].region.radius.lo, 0);  // a cylinder about an axis
   EXPECT_DOUBLE_EQ(arc[1].region.radius.hi, 0.027);
   EXPECT_EQ(arc[1].region.z, graph.arcs[0].constraints[1].region.z);
   EXPECT_EQ(arc[2].region, graph.arcs[0].constraints[2].region);  // a shell

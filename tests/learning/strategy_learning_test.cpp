@@ -134,7 +134,7 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
       EXPECT_NE(c.object.front(), 'H') << strategy::toShortString(c);
     }
   }
-  // Durations cover the demonstrated ones: from the shortest less 5% to the longest.
+  // Durations cover the demonstrated ones: from the shortest to the longest.
   for (std::size_t k = 0; k < graph.arcs.size(); ++k) {
     double shortest = 1e9, longest = 0;
     for (const auto& keys : demos.keyframes) {
@@ -143,7 +143,7 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
       longest = std::max(longest, keys[k + 1] - keys[k]);
     }
     ASSERT_EQ(graph.arcs[k].duration.intervals().size(), 1u);
-    EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].lo, shortest / 1.05) << k;
+    EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].lo, shortest) << k;
     EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].hi, longest) << k;
   }
   expectHoldsOnTraining(graph, demos);

@@ -63,8 +63,10 @@
 /// no velocities (a node is an instant). `start` and `end` get none (the start is where the
 /// robot is).
 /// Durations: arc k allows [min / (1 + m), max] of the demonstrated durations of segment k,
-/// m = duration_margin: a robot may go faster than the demonstrator, but nothing shows that it
-/// may take longer than the slowest demonstration (a strategy's upper bounds are deadlines).
+/// m = duration_margin (0 by default: the smallest interval enclosing them, as for regions; a
+/// strategy's bounds may be where the demonstrations went, and a robot going faster than the
+/// fastest would break it), at least 0.05 s wide (upwards: one demonstration gives one
+/// duration, and a planner on a tick grid needs some width).
 /// `moving`: the hand TCPs H<n> and hands G<n> that move on the segment in at least half of
 /// the demonstrations (TCP more than move_distance or move_angle_deg from where it was at the
 /// segment's start, joints more than move_angle_deg); every other group is held still (a hand
@@ -91,7 +93,7 @@ struct LearningOptions {
   double padding = 0.005;                 ///< added to every region's outer bounds (m, m/s, N, rad)
   double angle_padding_deg = 1.0;         ///< added to every cone's and angle box's bounds
   double min_node_size = 0.005;           ///< least padding of node regions (m, m/s, N, rad)
-  double min_node_angle_deg = 5.0;        ///< least angle padding of node regions
+  double min_node_angle_deg = 2.0;        ///< least angle padding of node regions
   double workspace_margin = 0.1;          ///< grows the workspace box on each side
   double max_workspace_ratio = 0.1;       ///< largest V / W of an informative region
   double max_sweep_ratio = 0.33;          ///< largest V / V_all of an informative region
@@ -101,7 +103,7 @@ struct LearningOptions {
   int max_axes_per_body = 2;              ///< axis constraints kept per body and arc or node, >= 0
   bool position_cones = false;            ///< fit solid cones to positions too
   bool velocity = true;                   ///< learn velocity constraints
-  double duration_margin = 0.05;          ///< relative lowering of the duration lower bounds, >= 0
+  double duration_margin = 0.0;           ///< relative lowering of the duration lower bounds, >= 0
   double still_distance = 0.01;           ///< a TCP or pose moving less is still
   double still_angle_deg = 5.0;           ///< a TCP, pose or joint turning less is still
   double move_distance = 0.03;            ///< a TCP moving more moves
