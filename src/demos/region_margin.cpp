@@ -10,9 +10,20 @@ namespace {
 /// The widest cap (cone about an axis from 0) that is narrowed, degrees.
 constexpr double kWidestNarrowedCapDeg = 90;
 
-void narrow(std::vector<strategy::DomainConstraint>& constraints, double fraction) {
+/// A node's box narrowed by fraction * width on each side of every finite component.
+void narrowBox(strategy::Region& region, double fraction) {
+  for (std::size_t i = 0; i < region.min.size() && i < region.max.size(); ++i) {
+    const double width = region.max[i] - region.min[i];
+    if (!std::isfinite(width) || width <= 0) continue;
+    region.min[i] += fraction * width;
+    region.max[i] -= fraction * width;
+  }
+}
+
+void narrow(std::vector<strategy::DomainConstraint>& constraints, double fraction, bool node) {
   for (auto& constraint : constraints) {
     strategy::Region& region = constraint.region;
+    if (node && region.type == strategy::RegionType::kBox) narrowBox(region, fraction);
     Interval<double>& angle = region.half_angle_deg;
     if (region.type == strategy::RegionType::kCone && angle.lo == 0 && angle.hi > 0 &&
         angle.hi <= kWidestNarrowedCapDeg)
@@ -33,8 +44,8 @@ void narrow(std::vector<strategy::DomainConstraint>& constraints, double fractio
 strategy::StrategyGraph withRegionMargin(strategy::StrategyGraph strategy, double fraction) {
   if (!(fraction >= 0 && fraction < 0.5))
     throw UsageError("region margin: the fraction must lie in [0, 0.5)");
-  for (auto& node : strategy.nodes) narrow(node.constraints, fraction);
-  for (auto& arc : strategy.arcs) narrow(arc.constraints, fraction);
+  for (auto& node : strategy.nodes) narrow(node.constraints, fraction, true);
+  for (auto& arc : strategy.arcs) narrow(arc.constraints, fraction, false);
   return strategy;
 }
 

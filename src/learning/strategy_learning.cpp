@@ -467,7 +467,7 @@ TimeUnion durationOf(const std::vector<std::vector<double>>& keyframes, std::siz
     hi = std::max(hi, times[k + 1] - times[k]);
   }
   // One demonstration gives one duration: a planner on a tick grid needs some width.
-  return TimeUnion(lo / (1 + margin), std::max(hi, lo + kMinDurationWidthSeconds));
+  return TimeUnion(lo, std::max(hi * (1 + margin), lo + kMinDurationWidthSeconds));
 }
 
 /// How far a group gets from where it was at the segment's start: metres and degrees.

@@ -48,14 +48,20 @@ strategy::StrategyGraph twoNodes() {
   return graph;
 }
 
-TEST(RegionMarginTest, NarrowsCapsRingsAndRoundRegionsAboutTheirCentre) {
+TEST(RegionMarginTest, NarrowsCapsRingsRoundRegionsAboutTheirCentreAndNodeBoxes) {
   const strategy::StrategyGraph graph = twoNodes();
   strategy::StrategyGraph wide_cap = graph;
   wide_cap.arcs[0].constraints[0].region.half_angle_deg = {0, 135};
   const strategy::StrategyGraph narrowed = withRegionMargin(graph, 0.1);
   EXPECT_DOUBLE_EQ(narrowed.nodes[1].constraints[1].region.half_angle_deg.lo, 0);
   EXPECT_DOUBLE_EQ(narrowed.nodes[1].constraints[1].region.half_angle_deg.hi, 9);
-  EXPECT_EQ(narrowed.nodes[1].constraints[0].region, graph.nodes[1].constraints[0].region);
+  const auto& box = narrowed.nodes[1].constraints[0].region;  // a node's box: finite widths
+  EXPECT_DOUBLE_EQ(box.min[0], 0.1);
+  EXPECT_DOUBLE_EQ(box.max[0], 0.9);
+  EXPECT_EQ(box.min[1], -std::numeric_limits<double>::infinity());
+  EXPECT_DOUBLE_EQ(box.max[1], 2.0);
+  EXPECT_DOUBLE_EQ(box.min[2], 1.0);
+  EXPECT_DOUBLE_EQ(box.max[2], 1.0);
   const auto& arc = narrowed.arcs[0].constraints;
   EXPECT_DOUBLE_EQ(arc[0].region.half_angle_deg.lo, 72);  // a ring [60, 180]
   EXPECT_DOUBLE_EQ(arc[0].region.half_angle_deg.hi, 168);
@@ -65,6 +71,10 @@ TEST(RegionMarginTest, NarrowsCapsRingsAndRoundRegionsAboutTheirCentre) {
   EXPECT_EQ(arc[2].region, graph.arcs[0].constraints[2].region);  // a shell
   EXPECT_EQ(withRegionMargin(wide_cap, 0.1).arcs[0].constraints[0].region,
             wide_cap.arcs[0].constraints[0].region);
+  strategy::StrategyGraph arc_box = graph;  // an arc's box bounds the way: kept
+  arc_box.arcs[0].constraints.push_back(graph.nodes[1].constraints[0]);
+  EXPECT_EQ(withRegionMargin(arc_box, 0.1).arcs[0].constraints.back().region,
+            graph.nodes[1].constraints[0].region);
 }
 
 TEST(RegionMarginTest, ZeroKeepsTheStrategyAndAFractionOfHalfOrMoreIsRefused) {

@@ -134,7 +134,7 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
       EXPECT_NE(c.object.front(), 'H') << strategy::toShortString(c);
     }
   }
-  // Durations cover the demonstrated ones: from the shortest to the longest.
+  // Durations cover the demonstrated ones: from the shortest to the longest and 25% more.
   for (std::size_t k = 0; k < graph.arcs.size(); ++k) {
     double shortest = 1e9, longest = 0;
     for (const auto& keys : demos.keyframes) {
@@ -144,7 +144,7 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
     }
     ASSERT_EQ(graph.arcs[k].duration.intervals().size(), 1u);
     EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].lo, shortest) << k;
-    EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].hi, longest) << k;
+    EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].hi, longest * 1.25) << k;
   }
   expectHoldsOnTraining(graph, demos);
 }

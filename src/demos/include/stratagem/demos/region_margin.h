@@ -8,10 +8,10 @@
 /// of those bounds, as a person's would, and still satisfy the true strategy (each narrowed
 /// region lies inside the true one).
 ///
-/// Only caps and rings are narrowed: an arc's region and the regions of its end nodes must keep a
-/// common part, and narrowing other bounds breaks that (a descent whose arc allows heights down
-/// to the node's target height, fingers closing from a joint bound, a node tilted to 130° in an
-/// arc that allows 135°). Caps narrowed by one factor stay nested when they were.
+/// Only caps, rings and node boxes are narrowed: an arc's region and the regions of its end nodes
+/// must keep a common part, and narrowing other bounds breaks that (a descent whose arc allows
+/// heights down to the node's target height, fingers closing from a joint bound, a node tilted to
+/// 130° in an arc that allows 135°). Caps narrowed by one factor stay nested when they were.
 
 #include "stratagem/strategy/strategy_graph.h"
 
@@ -20,8 +20,10 @@ namespace stratagem::demos {
 /// `strategy` with, in its node and arc constraints, every cone whose half-angle is [0, a] with
 /// 0 < a <= 90 degrees narrowed to [0, (1 - fraction) a], every cone [a, b] with a > 0 (a ring:
 /// tilted between two angles) to [a + f (b - a), b - f (b - a)], and every cylinder and sphere
-/// whose radius is [0, r] (r finite) narrowed to [0, (1 - fraction) r]. Everything else is
-/// kept.
+/// whose radius is [0, r] (r finite) narrowed to [0, (1 - fraction) r]; and every box of a node
+/// (a place to reach, inside what its arcs allow) narrowed by f w on each side of every
+/// component of finite width w > 0. Everything else is kept (arcs' boxes bound the way there:
+/// a descent to the node's height).
 /// Throws UsageError for a fraction outside [0, 0.5).
 strategy::StrategyGraph withRegionMargin(strategy::StrategyGraph strategy, double fraction);
 

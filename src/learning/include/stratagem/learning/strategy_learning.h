@@ -62,11 +62,12 @@
 /// spheres only (through a few points a cylinder fits a thin shell that says nothing more),
 /// no velocities (a node is an instant). `start` and `end` get none (the start is where the
 /// robot is).
-/// Durations: arc k allows [min / (1 + m), max] of the demonstrated durations of segment k,
-/// m = duration_margin (0 by default: the smallest interval enclosing them, as for regions; a
-/// strategy's bounds may be where the demonstrations went, and a robot going faster than the
-/// fastest would break it), at least 0.05 s wide (upwards: one demonstration gives one
-/// duration, and a planner on a tick grid needs some width).
+/// Durations: arc k allows [min, max * (1 + m)] of the demonstrated durations of segment k,
+/// m = duration_margin, and at least 0.05 s: never faster than the fastest demonstration (the
+/// demonstrations may go as fast as the task allows, and a planner reaches a node as soon as it
+/// may, so a lower bound it got below would be broken), and some room above the slowest (one
+/// demonstration gives one duration; a planner on a tick grid, searching for a path, needs
+/// width, and rarely needs it at the top).
 /// `moving`: the hand TCPs H<n> and hands G<n> that move on the segment in at least half of
 /// the demonstrations (TCP more than move_distance or move_angle_deg from where it was at the
 /// segment's start, joints more than move_angle_deg); every other group is held still (a hand
@@ -103,7 +104,7 @@ struct LearningOptions {
   int max_axes_per_body = 2;              ///< axis constraints kept per body and arc or node, >= 0
   bool position_cones = false;            ///< fit solid cones to positions too
   bool velocity = true;                   ///< learn velocity constraints
-  double duration_margin = 0.0;           ///< relative lowering of the duration lower bounds, >= 0
+  double duration_margin = 0.25;          ///< relative widening of the duration upper bounds, >= 0
   double still_distance = 0.01;           ///< a TCP or pose moving less is still
   double still_angle_deg = 5.0;           ///< a TCP, pose or joint turning less is still
   double move_distance = 0.03;            ///< a TCP moving more moves
