@@ -324,18 +324,17 @@ bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) 
   return a.object.quantity == b.object.quantity;
 }
 
-/// The order of kept candidates, smallest first: log(V / W), less log(1.1) for the preferred
-/// frame (the world for directions: gravity; an object frame for positions and the rest: they
-/// transfer to other scenes) and again for axis_z (a cylinder's axis: the one "upright" speaks
-/// of). A preferred candidate wins against one up to 10% (21% if both apply) smaller, so one
+/// The order of kept candidates, smallest first: log(V / W), less log(1.1) for a direction in
+/// the world frame (gravity) and again for axis_z (a cylinder's axis: the one "upright" speaks
+/// of), less log(2) for anything else in an object frame (it transfers to other scenes: where
+/// the demonstrations cannot tell, as one demonstration cannot, the object frame wins). So one
 /// region in two frames of one rotation, or regions a hair of motion apart, go the preferred way.
 double rank(const Scored& s) {
-  const double preference = std::log(1.1);
-  const double ratio = std::max(s.workspace_ratio, 1e-300);
   const bool world = s.candidate->frame == "world";
-  const bool direction = isDirectionCone(*s.candidate);
-  return std::log(ratio) - (world == direction ? preference : 0.0) -
-         (s.candidate->object.quantity == Quantity::kAxisZ ? preference : 0.0);
+  const double preference =
+      isDirectionCone(*s.candidate) ? (world ? std::log(1.1) : 0.0) : (world ? 0.0 : std::log(2.0));
+  const double upright = s.candidate->object.quantity == Quantity::kAxisZ ? std::log(1.1) : 0.0;
+  return std::log(std::max(s.workspace_ratio, 1e-300)) - preference - upright;
 }
 
 /// The informative ones, smallest V / W first, one per key, at most max_axes_per_body axes of

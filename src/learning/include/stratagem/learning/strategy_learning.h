@@ -51,9 +51,10 @@
 /// count as one, and so do a position of body A in a frame on B and one of B in a frame on A — the
 /// candidate of smallest V / W is kept, at most max_axes_per_body axes per body (two fix its
 /// rotation), and of those at most max_per_arc (max_per_node) per arc (node), the smallest first.
-/// Preferences: for directions the world frame (gravity: "upright"), for the rest the object
-/// frames (they transfer to other scenes), and axis_z (a cylinder's axis) each count as 10% off
-/// V / W, so one region in two frames of one rotation, or regions a hair of motion apart, go the
+/// Preferences: for directions the world frame (gravity: "upright") and axis_z (a cylinder's
+/// axis) each count as 10% off V / W; for the rest an object frame counts as half of V / W (it
+/// transfers to other scenes; one demonstration cannot tell a still cup's frame from the world).
+/// So one region in two frames of one rotation, or regions a hair of motion apart, go the
 /// preferred way; then the earlier object.
 ///
 /// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
