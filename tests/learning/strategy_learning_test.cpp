@@ -243,6 +243,16 @@ TEST(StrategyLearningTest, AStillObjectGivesATightConstraintAndAFreeOneNone) {
   }
 }
 
+TEST(StrategyLearningTest, AHandThatMovesInAMinorityOfDemonstrationsIsHeldStill) {
+  // Demonstration 1's first node is placed 1 s late, into the bottle's move: H1 moves on its
+  // first segment there, not in the other two. The arc holds H1 still and moves H2.
+  Demos demos = pourDemos(3);
+  demos.keyframes[0][1] += 1.0;
+  const LearnedStrategy learned = learnStrategy(demos.demos, demos.keyframes);
+  EXPECT_EQ(learned.strategy.arcs[0].moving, std::vector<std::string>{"H2"});
+  EXPECT_EQ(learned.strategy.arcs[1].moving, std::vector<std::string>{"H1"});
+}
+
 TEST(StrategyLearningTest, ReportsInTheLearnReportFormat) {
   const Demos demos = pourDemos(2);
   const LearnedStrategy learned = learnStrategy(demos.demos, demos.keyframes);
