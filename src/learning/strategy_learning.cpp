@@ -327,14 +327,19 @@ bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) 
 /// The order of kept candidates, smallest first: log(V / W), less log(1.1) for a direction in
 /// the world frame (gravity) and again for axis_z (a cylinder's axis: the one "upright" speaks
 /// of), less log(2) for anything else in an object frame (it transfers to other scenes: where
-/// the demonstrations cannot tell, as one demonstration cannot, the object frame wins). So one
-/// region in two frames of one rotation, or regions a hair of motion apart, go the preferred way.
+/// the demonstrations cannot tell, as one demonstration cannot, the object frame wins) and again
+/// for the position of a feature (the point a task is about: a bottle's opening, not its
+/// centre). So one region in two frames of one rotation, or regions a hair of motion apart, go
+/// the preferred way.
 double rank(const Scored& s) {
   const bool world = s.candidate->frame == "world";
   const double preference =
       isDirectionCone(*s.candidate) ? (world ? std::log(1.1) : 0.0) : (world ? 0.0 : std::log(2.0));
   const double upright = s.candidate->object.quantity == Quantity::kAxisZ ? std::log(1.1) : 0.0;
-  return std::log(std::max(s.workspace_ratio, 1e-300)) - preference - upright;
+  const bool feature_position = s.candidate->object.quantity == Quantity::kPosition &&
+                                s.candidate->object.object.find('.') != std::string::npos;
+  return std::log(std::max(s.workspace_ratio, 1e-300)) - preference - upright -
+         (feature_position ? std::log(2.0) : 0.0);
 }
 
 /// The informative ones, smallest V / W first, one per key, at most max_axes_per_body axes of

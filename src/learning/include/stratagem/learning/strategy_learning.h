@@ -53,7 +53,8 @@
 /// rotation), and of those at most max_per_arc (max_per_node) per arc (node), the smallest first.
 /// Preferences: for directions the world frame (gravity: "upright") and axis_z (a cylinder's
 /// axis) each count as 10% off V / W; for the rest an object frame counts as half of V / W (it
-/// transfers to other scenes; one demonstration cannot tell a still cup's frame from the world).
+/// transfers to other scenes; one demonstration cannot tell a still cup's frame from the world),
+/// and so does a feature's position (the point a task is about: an opening, not a centre).
 /// So one region in two frames of one rotation, or regions a hair of motion apart, go the
 /// preferred way; then the earlier object.
 ///
