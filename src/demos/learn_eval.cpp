@@ -206,11 +206,11 @@ void scoreCoverage(const Context& context, const std::vector<Demonstration>& hel
       keyframes = context.options.true_keyframes
                       ? std::vector<std::vector<double>>{*held_out[d].keyframes}
                       : learning::alignDemonstrations(context.segmenter, one, alignment).keyframes;
-      if (static_cast<int>(keyframes.front().size()) != row.nodes) {
-        throw InputError({}, "a node count other than the learned one", "keyframes");
-      }
     } catch (const InputError&) {
-      ++row.coverage_skipped;  // too few peaks for the learned node count
+      keyframes.clear();  // too few peaks for the learned node count
+    }
+    if (keyframes.empty() || static_cast<int>(keyframes.front().size()) != row.nodes) {
+      ++row.coverage_skipped;  // not comparable with the learned chain
       continue;
     }
     const learning::Coverage coverage =

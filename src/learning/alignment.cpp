@@ -112,9 +112,9 @@ Candidates candidates(const Demonstration& demo, const std::vector<double>& p,
   Candidates c;
   c.samples.push_back(0);
   c.evidence.push_back(0.0);
-  for (const ProbabilityPeak& peak : probabilityPeaks(p, demo.times, detection)) {
-    c.samples.push_back(peak.sample);
-    c.evidence.push_back(logOdds(peak.probability));
+  for (const std::size_t sample : probabilityPeaks(p, demo.times, detection)) {
+    c.samples.push_back(sample);
+    c.evidence.push_back(logOdds(p[sample]));
   }
   c.samples.push_back(p.size() - 1);
   c.evidence.push_back(0.0);

@@ -272,17 +272,17 @@ std::vector<double> nodeProbabilities(const SegmenterModel& model, const Demonst
   return toVector(p);
 }
 
-std::vector<ProbabilityPeak> probabilityPeaks(const std::vector<double>& p,
-                                              const std::vector<double>& times,
-                                              const KeyframeDetectionOptions& options) {
+std::vector<std::size_t> probabilityPeaks(const std::vector<double>& p,
+                                          const std::vector<double>& times,
+                                          const KeyframeDetectionOptions& options) {
   if (p.size() != times.size())
     throw UsageError("probabilityPeaks: the probabilities and times differ in length");
   const std::size_t n = p.size();
-  std::vector<ProbabilityPeak> peaks;
+  std::vector<std::size_t> peaks;
   std::size_t i = 1;
   while (i + 1 < n) {
     if (p[i] < options.threshold) {
-      if (p[i] >= p[i - 1] && p[i] > p[i + 1]) peaks.push_back({i, p[i]});
+      if (p[i] >= p[i - 1] && p[i] > p[i + 1]) peaks.push_back(i);
       ++i;
       continue;
     }
@@ -293,8 +293,7 @@ std::vector<ProbabilityPeak> probabilityPeaks(const std::vector<double>& p,
       else if (times[j] - times[last] >= options.min_separation_seconds)
         break;
     }
-    const std::size_t strongest = strongestSample(p, times, i, last);
-    peaks.push_back({strongest, p[strongest]});
+    peaks.push_back(strongestSample(p, times, i, last));
     i = last + 1;
   }
   return peaks;
@@ -303,13 +302,12 @@ std::vector<ProbabilityPeak> probabilityPeaks(const std::vector<double>& p,
 std::vector<double> detectKeyframes(const SegmenterModel& model, const Demonstration& demo,
                                     const KeyframeDetectionOptions& options) {
   const std::vector<double> p = nodeProbabilities(model, demo);
-  std::vector<ProbabilityPeak> peaks = probabilityPeaks(p, demo.times, options);
-  std::erase_if(peaks, [&](const ProbabilityPeak& e) { return e.probability < options.threshold; });
-  std::stable_sort(peaks.begin(), peaks.end(),
-                   [](const auto& a, const auto& b) { return a.probability > b.probability; });
+  std::vector<std::size_t> peaks = probabilityPeaks(p, demo.times, options);
+  std::erase_if(peaks, [&](std::size_t i) { return p[i] < options.threshold; });
+  std::stable_sort(peaks.begin(), peaks.end(), [&](auto a, auto b) { return p[a] > p[b]; });
   std::vector<double> keyframes{demo.times.front(), demo.times.back()};
-  for (const ProbabilityPeak& peak : peaks) {
-    const double t = demo.times[peak.sample];
+  for (const std::size_t i : peaks) {
+    const double t = demo.times[i];
     const auto far = [&](double k) { return std::abs(t - k) >= options.min_separation_seconds; };
     if (std::all_of(keyframes.begin(), keyframes.end(), far)) keyframes.push_back(t);
   }

@@ -164,8 +164,8 @@ TEST(SegmenterTest, APlateauWithDipsIsOneEventAtItsStrongestSample) {
   s.p[170] = 0.85;
   const auto peaks = probabilityPeaks(s.p, s.times, KeyframeDetectionOptions{});
   ASSERT_EQ(peaks.size(), 1u);
-  EXPECT_EQ(peaks[0].sample, 120u);
-  EXPECT_DOUBLE_EQ(peaks[0].probability, 0.9);
+  EXPECT_EQ(peaks[0], 120u);
+  EXPECT_DOUBLE_EQ(s.p[peaks[0]], 0.9);
 }
 
 TEST(SegmenterTest, PlateausFartherApartThanTheSeparationAreTwoEvents) {
@@ -175,12 +175,12 @@ TEST(SegmenterTest, PlateausFartherApartThanTheSeparationAreTwoEvents) {
   s.p[150] = 0.3;
   const auto peaks = probabilityPeaks(s.p, s.times, KeyframeDetectionOptions{});
   ASSERT_EQ(peaks.size(), 3u);
-  EXPECT_NEAR(s.times[peaks[0].sample], 1.145, kDt);
-  EXPECT_DOUBLE_EQ(peaks[0].probability, 0.8);
-  EXPECT_EQ(peaks[1].sample, 150u);
-  EXPECT_DOUBLE_EQ(peaks[1].probability, 0.3);
-  EXPECT_NEAR(s.times[peaks[2].sample], 2.045, kDt);
-  EXPECT_DOUBLE_EQ(peaks[2].probability, 0.7);
+  EXPECT_NEAR(s.times[peaks[0]], 1.145, kDt);
+  EXPECT_DOUBLE_EQ(s.p[peaks[0]], 0.8);
+  EXPECT_EQ(peaks[1], 150u);
+  EXPECT_DOUBLE_EQ(s.p[peaks[1]], 0.3);
+  EXPECT_NEAR(s.times[peaks[2]], 2.045, kDt);
+  EXPECT_DOUBLE_EQ(s.p[peaks[2]], 0.7);
   EXPECT_THROW(probabilityPeaks(s.p, {0.0, 0.01}, KeyframeDetectionOptions{}), UsageError);
 }
 

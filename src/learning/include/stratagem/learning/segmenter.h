@@ -77,22 +77,17 @@ SegmenterModel trainSegmenter(const std::vector<Demonstration>& demos,
 /// keyframeFeatures does.
 std::vector<double> nodeProbabilities(const SegmenterModel& model, const Demonstration& demo);
 
-/// One event in a node-probability series: where it is and how strong.
-struct ProbabilityPeak {
-  std::size_t sample = 0;    ///< index into the series
-  double probability = 0.0;  ///< the largest probability of the event
-};
-
-/// The events of the node probabilities `p` at `times` (same length, increasing), in time
-/// order, neither at the first nor the last sample. A keyframe is a pause or a slow turn, so p
+/// The sample indices of the events of the node probabilities `p` at `times` (same length,
+/// increasing), in time order, neither at the first nor the last sample (an event's strength is
+/// p at its sample). A keyframe is a pause or a slow turn, so p
 /// stays high for a while there and noise gives that plateau several local maxima: every
 /// maximal run of samples at or above options.threshold is one event, runs less than
 /// options.min_separation_seconds apart are merged, and the event lies at the run's largest p
 /// (of equal ones, the one nearest the middle of them). Every local maximum below the
 /// threshold outside the runs is an event too (a weak keyframe).
-std::vector<ProbabilityPeak> probabilityPeaks(const std::vector<double>& p,
-                                              const std::vector<double>& times,
-                                              const KeyframeDetectionOptions& options);
+std::vector<std::size_t> probabilityPeaks(const std::vector<double>& p,
+                                          const std::vector<double>& times,
+                                          const KeyframeDetectionOptions& options);
 
 /// The keyframe times of `demo`, increasing: its first and last times always, and every event
 /// of probabilityPeaks at or above the threshold, strongest first, that lies at least the
