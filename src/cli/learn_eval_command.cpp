@@ -61,8 +61,10 @@ void printTable(const demos::LearnEvalResult& result, const std::string& name) {
         row.timing_error_s, row.mean_iou, share(row.matched, static_cast<int>(row.matches.size())),
         row.volume_ratio, row.coverage, share(row.satisfied, row.scenes), row.learning_s);
   }
-  for (const demos::LearnEvalRow& row : result.rows)
-    if (!row.plan_note.empty()) std::cout << fmt::format("n = {}: {}\n", row.train, row.plan_note);
+  for (const demos::LearnEvalRow& row : result.rows) {
+    for (std::size_t s = 0; s < row.plan_outcomes.size(); ++s)
+      std::cout << fmt::format("n = {}, scene {}: {}\n", row.train, s + 1, row.plan_outcomes[s]);
+  }
 }
 
 Json matchJson(const demos::ConstraintMatch& match) {
@@ -109,7 +111,8 @@ Json rowJson(const demos::LearnEvalRow& row) {
                {{"scenes", row.scenes},
                 {"planned", row.planned},
                 {"satisfied", row.satisfied},
-                {"note", row.plan_note}}},
+                {"note", row.plan_note},
+                {"outcomes", row.plan_outcomes}}},
               {"learning_s", row.learning_s}};
 }
 

@@ -1,5 +1,6 @@
 #include "stratagem/demos/learn_eval.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "stratagem/core/rng.h"
 #include "stratagem/demos/placement.h"
 #include "stratagem/learning/alignment.h"
+#include "stratagem/learning/smoothing.h"
 #include "stratagem/planning/strategy_planner.h"
 #include "stratagem/validation/trajectory.h"
 #include "stratagem/validation/validator.h"
@@ -213,8 +215,12 @@ void scoreCoverage(const Context& context, const std::vector<Demonstration>& hel
       ++row.coverage_skipped;  // not comparable with the learned chain
       continue;
     }
-    const learning::Coverage coverage =
-        learning::demonstrationCoverage(row.learned, one.front(), keyframes.front());
+    // The motion, not the sensor noise: filtered as learning filters its demonstrations.
+    const learning::Coverage coverage = learning::demonstrationCoverage(
+        row.learned,
+        learning::smoothedDemonstration(one.front(),
+                                        context.options.learning.smoothing_half_window_s),
+        keyframes.front());
     row.coverage_samples += coverage.samples;
     row.coverage_inside += coverage.inside;
   }
@@ -256,21 +262,32 @@ void scorePlanning(const Context& context, const std::vector<robot::Scene>& scen
                                     Termination::timeBudget(context.options.budget_s));
     } catch (const InputError& e) {
       if (row.plan_note.empty()) row.plan_note = e.what();
+      row.plan_outcomes.push_back(std::string("refused: ") + e.what());
       continue;
     }
-    if (!plan.solved()) continue;
+    if (!plan.solved()) {
+      row.plan_outcomes.emplace_back("not planned in the budget");
+      continue;
+    }
     ++row.planned;
-    if (!checkable) continue;
+    if (!checkable) {
+      row.plan_outcomes.emplace_back("not checked (no node map)");
+      continue;
+    }
     const validation::ValidationReport report =
         validation::validate(context.truth, context.robot, scenes[s],
                              asTrueTrajectory(plan, row.learned, context.truth, row.node_map));
     if (report.valid()) {
       ++row.satisfied;
-    } else if (row.plan_note.empty()) {
-      const validation::Violation& v = *report.violation;
-      row.plan_note =
-          "true strategy: " + validation::toString(v.kind) + " " + v.where + " " + v.what;
+      row.plan_outcomes.emplace_back("satisfies the true strategy");
+      continue;
     }
+    const validation::Violation& v = *report.violation;
+    const std::string violation =
+        "true strategy: " + validation::toString(v.kind) + " " + v.where + " " + v.what;
+    if (row.plan_note.empty()) row.plan_note = violation;
+    row.plan_outcomes.push_back(
+        fmt::format("{} by {:.3g} at t = {:.2f} s", violation, v.amount, v.time));
   }
 }
 

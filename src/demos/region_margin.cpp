@@ -1,6 +1,11 @@
 #include "stratagem/demos/region_margin.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "stratagem/core/error.h"
 
@@ -10,20 +15,28 @@ namespace {
 /// The widest cap (cone about an axis from 0) that is narrowed, degrees.
 constexpr double kWidestNarrowedCapDeg = 90;
 
-/// A node's box narrowed by fraction * width on each side of every finite component.
-void narrowBox(strategy::Region& region, double fraction) {
-  for (std::size_t i = 0; i < region.min.size() && i < region.max.size(); ++i) {
-    const double width = region.max[i] - region.min[i];
-    if (!std::isfinite(width) || width <= 0) continue;
-    region.min[i] += fraction * width;
-    region.max[i] -= fraction * width;
+/// An interval narrowed by fraction * width on each side, when its width is finite and > 0.
+void narrowInterval(double& lo, double& hi, double fraction) {
+  const double width = hi - lo;
+  if (!std::isfinite(width) || width <= 0) return;
+  lo += fraction * width;
+  hi -= fraction * width;
+}
+
+/// A node's box narrowed on every component, its cylinder along its axis.
+void narrowNodeRegion(strategy::Region& region, double fraction) {
+  if (region.type == strategy::RegionType::kBox) {
+    for (std::size_t i = 0; i < region.min.size() && i < region.max.size(); ++i)
+      narrowInterval(region.min[i], region.max[i], fraction);
   }
+  if (region.type == strategy::RegionType::kCylinder)
+    narrowInterval(region.z.lo, region.z.hi, fraction);
 }
 
 void narrow(std::vector<strategy::DomainConstraint>& constraints, double fraction, bool node) {
   for (auto& constraint : constraints) {
     strategy::Region& region = constraint.region;
-    if (node && region.type == strategy::RegionType::kBox) narrowBox(region, fraction);
+    if (node) narrowNodeRegion(region, fraction);
     Interval<double>& angle = region.half_angle_deg;
     if (region.type == strategy::RegionType::kCone && angle.lo == 0 && angle.hi > 0 &&
         angle.hi <= kWidestNarrowedCapDeg)
@@ -39,13 +52,73 @@ void narrow(std::vector<strategy::DomainConstraint>& constraints, double fractio
   }
 }
 
+/// Whether two constraints bound the same thing with a cylinder: object, quantity, frame, offset.
+bool sameCylinder(const strategy::DomainConstraint& a, const strategy::DomainConstraint& b) {
+  return a.region.type == strategy::RegionType::kCylinder &&
+         b.region.type == strategy::RegionType::kCylinder && a.object == b.object &&
+         a.quantity == b.quantity && a.region.frame == b.region.frame &&
+         a.region.offset == b.region.offset;
+}
+
+const strategy::DomainConstraint* findCylinder(
+    const std::vector<strategy::DomainConstraint>& constraints,
+    const strategy::DomainConstraint& like) {
+  for (const auto& c : constraints)
+    if (sameCylinder(c, like)) return &c;
+  return nullptr;
+}
+
+/// Narrowed node cylinders known to hold where an arc leaves a node: the node's own, or, for a
+/// node with one arc into it, that arc's narrowed ones.
+using Arrivals = std::map<std::string, std::vector<strategy::DomainConstraint>>;
+
+/// How many arcs and conditional arcs lead into a node.
+std::size_t waysInto(const strategy::StrategyGraph& strategy, const std::string& id) {
+  const auto into = [&](const auto& arc) { return arc.to == id; };
+  return static_cast<std::size_t>(
+      std::count_if(strategy.arcs.begin(), strategy.arcs.end(), into) +
+      std::count_if(strategy.conditional_arcs.begin(), strategy.conditional_arcs.end(), into));
+}
+
+/// An arc's cylinder heights narrowed where the arc leaves a node that bounds the same
+/// cylinder (so the arc starts inside it), never past either end node's narrowed heights.
+void narrowArcHeights(strategy::Arc& arc, const strategy::StrategyGraph& strategy, double fraction,
+                      Arrivals& arrivals) {
+  const strategy::Node* to = strategy.findNode(arc.to);
+  for (auto& c : arc.constraints) {
+    if (c.region.type != strategy::RegionType::kCylinder) continue;
+    const strategy::DomainConstraint* from = findCylinder(arrivals[arc.from], c);
+    if (!from) continue;
+    Interval<double>& z = c.region.z;
+    narrowInterval(z.lo, z.hi, fraction);
+    for (const strategy::DomainConstraint* end :
+         {from, to ? findCylinder(to->constraints, c) : nullptr}) {
+      if (end) z = {std::min(z.lo, end->region.z.lo), std::max(z.hi, end->region.z.hi)};
+    }
+  }
+  if (!to || waysInto(strategy, arc.to) != 1) return;
+  for (const auto& c : arc.constraints)
+    if (c.region.type == strategy::RegionType::kCylinder && !findCylinder(to->constraints, c))
+      arrivals[arc.to].push_back(c);
+}
+
 }  // namespace
 
 strategy::StrategyGraph withRegionMargin(strategy::StrategyGraph strategy, double fraction) {
   if (!(fraction >= 0 && fraction < 0.5))
     throw UsageError("region margin: the fraction must lie in [0, 0.5)");
-  for (auto& node : strategy.nodes) narrow(node.constraints, fraction, true);
-  for (auto& arc : strategy.arcs) narrow(arc.constraints, fraction, false);
+  Arrivals arrivals;
+  for (auto& node : strategy.nodes) {
+    narrow(node.constraints, fraction, true);
+    arrivals[node.id] = node.constraints;
+  }
+  for (auto& arc : strategy.arcs) {
+    narrow(arc.constraints, fraction, false);
+    narrowArcHeights(arc, strategy, fraction, arrivals);
+    std::vector<Interval<double>> durations = arc.duration.intervals();
+    for (Interval<double>& piece : durations) narrowInterval(piece.lo, piece.hi, fraction);
+    arc.duration = TimeUnion::fromIntervals(std::move(durations));
+  }
   return strategy;
 }
 

@@ -308,11 +308,9 @@ std::vector<char> holdAll(const std::vector<strategy::DomainConstraint>& constra
                           const Demonstration& demo, std::size_t first, std::size_t last) {
   std::vector<char> inside(last - first + 1, 1);
   for (const strategy::DomainConstraint& c : constraints) {
-    const PlacedRegion region = placed(c, Eigen::Isometry3d::Identity());
-    const std::vector<Eigen::VectorXd> values =
-        constrainedValues(demo, {c.object, c.quantity}, c.region.frame, first, last);
-    for (std::size_t i = 0; i < values.size(); ++i)
-      if (!holdsMeasured(region, c.quantity, values[i])) inside[i] = 0;
+    const std::vector<char> holds =
+        holdsOn(c, constrainedValues(demo, {c.object, c.quantity}, c.region.frame, first, last));
+    for (std::size_t i = 0; i < holds.size(); ++i) inside[i] = inside[i] && holds[i];
   }
   return inside;
 }
@@ -332,6 +330,16 @@ void add(const SegmentCoverage& segment, Coverage& coverage) {
 }
 
 }  // namespace
+
+std::vector<char> holdsOn(const strategy::DomainConstraint& constraint,
+                          std::span<const Eigen::VectorXd> values) {
+  const PlacedRegion region = placed(constraint, Eigen::Isometry3d::Identity());
+  std::vector<char> holds;
+  holds.reserve(values.size());
+  for (const Eigen::VectorXd& value : values)
+    holds.push_back(holdsMeasured(region, constraint.quantity, value) ? 1 : 0);
+  return holds;
+}
 
 KeyframeAccuracy keyframeAccuracy(const std::vector<double>& detected,
                                   const std::vector<double>& truth, double margin_seconds) {

@@ -29,8 +29,6 @@ constexpr double kFirstStep = 0.1;
 constexpr int kMaxRestarts = 20;
 /// ... while a restart improves the value by more than this fraction.
 constexpr double kRestartGain = 1e-6;
-/// The oriented box replaces the axis-aligned one only when smaller by more than this fraction.
-constexpr double kOrientedGain = 1e-9;
 /// The largest angle padding, degrees: position cones start within 45 degrees of their axis.
 constexpr double kMaxAnglePaddingDeg = 45;
 
@@ -219,7 +217,7 @@ FittedRegion fitBox(Fit& fit, const Points& points, bool point_valued) {
       best = start * rotationOf(run.x);
     }
   }
-  if (best_volume < aligned.volume * (1 - kOrientedGain)) {
+  if (aligned.volume > fit.options.axis_aligned_slack * best_volume) {
     return orientedBox(fit, points, best, point_valued);
   }
   return fit.result(boxRegion(Pose(), aligned), aligned.volume);
@@ -383,6 +381,12 @@ FittedRegion cylinderAbout(const Fit& fit, const Points& points, const AxisFrame
 FittedRegion fitCylinder(Fit& fit, const Points& points, bool point_valued) {
   AxisFrame axis = bestAxis(fit, points, point_valued);
   if (point_valued) axis = refinedAxis(fit, points, axis);
+  const Eigen::Matrix3d upright = Eigen::Matrix3d::Identity();
+  const AxisFrame along_z{upright, point_valued ? AxisCentre(points, fit.options.seed)(upright)
+                                                : Eigen::Vector3d::Zero()};
+  if (cylinderIn(fit, points, along_z.rotation, along_z.origin).volume <=
+      fit.options.axis_aligned_slack * cylinderIn(fit, points, axis.rotation, axis.origin).volume)
+    axis = along_z;
   return cylinderAbout(fit, points, axis, point_valued);
 }
 
@@ -402,7 +406,8 @@ struct DirectionConeShape {
 };
 
 DirectionConeShape directionConeIn(const Fit& fit, const Points& directions,
-                                   const Eigen::Matrix3d& rotation, bool may_flip) {
+                                   const Eigen::Matrix3d& rotation, bool may_flip,
+                                   bool may_have_hole = true) {
   Interval<double> angle{kInfinity, 0};
   for (const Eigen::Vector3d& d : directions) {
     const double a = polarAngle(rotation.transpose() * d);
@@ -412,7 +417,7 @@ DirectionConeShape directionConeIn(const Fit& fit, const Points& directions,
   if (flipped) angle = {kPi - angle.hi, kPi - angle.lo};
   const double a_out = fit.outerAngle(angle.hi);
   double a_in = fit.innerAngle(angle.lo);
-  if (!fit.keepsInner(1 - std::cos(a_in), 1 - std::cos(a_out))) a_in = 0;
+  if (!may_have_hole || !fit.keepsInner(1 - std::cos(a_in), 1 - std::cos(a_out))) a_in = 0;
   return {{a_in, a_out}, 2 * kPi * (std::cos(a_in) - std::cos(a_out)), flipped};
 }
 
@@ -461,12 +466,13 @@ FittedRegion fitDirectionCone(Fit& fit, const Points& values) {
   const Points directions = directionsOf(values);
   const std::size_t ignored = values.size() - directions.size();
   if (directions.empty()) return fit.result(coneRegion(Pose(), {0, kPi}), 4 * kPi, ignored);
+  const bool hole_off_axis = fit.options.inner_off_axis;
   Eigen::Matrix3d best = Eigen::Matrix3d::Identity();
   double best_volume = kInfinity;
   for (const Eigen::Vector3d& axis : startingDirections(directions, fit.options.seed)) {
     const Eigen::Matrix3d start = frameAlong(axis);
     const auto volume = [&](const Eigen::VectorXd& x) {
-      return directionConeIn(fit, directions, tilted(start, x), true).volume;
+      return directionConeIn(fit, directions, tilted(start, x), true, hole_off_axis).volume;
     };
     const RosenbrockResult run = fit.minimize(volume, Eigen::VectorXd::Zero(2));
     if (run.value < best_volume) {
@@ -474,12 +480,14 @@ FittedRegion fitDirectionCone(Fit& fit, const Points& values) {
       best = tilted(start, run.x);
     }
   }
-  if (directionConeIn(fit, directions, Eigen::Matrix3d::Identity(), true).volume <=
-      fit.options.axis_aligned_slack * best_volume)
-    best = Eigen::Matrix3d::Identity();
-  if (directionConeIn(fit, directions, best, true).flipped) best = reversed(best);
+  const bool on_axis = directionConeIn(fit, directions, Eigen::Matrix3d::Identity(), true).volume <=
+                       fit.options.axis_aligned_slack * best_volume;
+  if (on_axis) best = Eigen::Matrix3d::Identity();
+  const bool may_have_hole = on_axis || hole_off_axis;
+  if (directionConeIn(fit, directions, best, true, may_have_hole).flipped) best = reversed(best);
   const WrittenFrame frame = written(best, Eigen::Vector3d::Zero());
-  const DirectionConeShape shape = directionConeIn(fit, directions, frame.rotation, false);
+  const DirectionConeShape shape =
+      directionConeIn(fit, directions, frame.rotation, false, may_have_hole);
   return fit.result(coneRegion(frame.pose, shape.half_angle), shape.volume, ignored);
 }
 

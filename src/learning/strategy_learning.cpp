@@ -9,6 +9,7 @@
 
 #include "stratagem/core/error.h"
 #include "stratagem/core/pose.h"
+#include "stratagem/learning/learning_metrics.h"
 #include "stratagem/learning/region_fit.h"
 #include "stratagem/learning/smoothing.h"
 
@@ -141,13 +142,11 @@ std::vector<RegionType> typesOf(Quantity quantity, const LearningOptions& option
   return {kBox, kSphere, kCylinder, kCone};
 }
 
-/// Whether a candidate is fitted at nodes: positions only as boxes and spheres (through one
-/// point per demonstration a cylinder or cone fits a thin shell that says nothing more), and no
-/// velocities.
+/// Whether a candidate is fitted at nodes: no velocities (a node is an instant), and positions
+/// not as cones (through one point per demonstration a solid cone fits a sliver).
 bool fitsNodes(const Candidate& c) {
   if (c.object.quantity == Quantity::kVelocity) return false;
-  return c.object.quantity != Quantity::kPosition || c.type == RegionType::kBox ||
-         c.type == RegionType::kSphere;
+  return c.object.quantity != Quantity::kPosition || c.type != RegionType::kCone;
 }
 
 void addCandidates(std::vector<Candidate>& out, const CandidateObject& object,
@@ -223,10 +222,12 @@ std::vector<Eigen::VectorXd> rangeValues(const std::vector<Demonstration>& demos
 }
 
 /// The fit's options: node or arc padding; no inner bounds on positions (few demonstrations in
-/// a few places would make a ring of them), inner bounds on directions (a tilt is a ring).
+/// a few places would make a ring of them), inner bounds on directions (a tilt is a ring), at
+/// nodes only about the frame's z axis.
 RegionFitOptions fitOptions(const LearningOptions& options, Quantity quantity, bool node) {
   RegionFitOptions fit;
   if (quantity == Quantity::kPosition) fit.min_inner_fraction = 1.0;
+  fit.inner_off_axis = !node;  // one direction per demonstration: three lie on a circle
   fit.padding = node ? std::max(options.padding, options.min_node_size) : options.padding;
   fit.angle_padding_deg = node ? std::max(options.angle_padding_deg, options.min_node_angle_deg)
                                : options.angle_padding_deg;
@@ -372,20 +373,37 @@ strategy::DomainConstraint constraintOf(const Scored& s) {
   return constraint;
 }
 
-/// Learns the constraints of one arc or node: `ranges` per demonstration; `still` bodies are
-/// left to `moving`.
-std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner,
-                                                         const SampleRanges& ranges, bool node,
+/// Whether a node's region is a change the arc into it makes (the file comment): small enough
+/// and holding none of the previous node's values.
+bool isChange(const Learner& learner, const Scored& s, const SampleRanges& previous) {
+  if (!std::isfinite(s.fit.volume) || s.workspace_ratio > learner.options.max_change_ratio)
+    return false;
+  const std::vector<char> holds =
+      holdsOn(constraintOf(s), rangeValues(learner.demos, *s.candidate, previous, learner.options));
+  return std::none_of(holds.begin(), holds.end(), [](char inside) { return inside != 0; });
+}
+
+/// Where learnConstraints fits: an arc's samples, or a node's with the previous node's.
+struct Span {
+  SampleRanges ranges;                   ///< per demonstration
+  std::optional<SampleRanges> previous;  ///< a node's: the previous node's samples
+};
+
+/// Learns the constraints of one arc or node; `still` bodies are left to `moving` (an arc's)
+/// or to the previous node (a node's: the arc into it held them still).
+std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner, const Span& span,
                                                          const std::vector<std::string>& still,
                                                          ArcReport& report) {
+  const bool node = span.previous.has_value();
   std::vector<Scored> scored;
   for (const Candidate& c : learner.candidates) {
     if (node && !fitsNodes(c)) continue;
     if (std::find(still.begin(), still.end(), c.body) != still.end()) continue;
     ++report.candidates;
-    Scored s =
-        fitted(learner, c, thinned(rangeValues(learner.demos, c, ranges, learner.options)), node);
-    if (isInformative(learner, s)) scored.push_back(std::move(s));
+    Scored s = fitted(learner, c,
+                      thinned(rangeValues(learner.demos, c, span.ranges, learner.options)), node);
+    if (isInformative(learner, s) || (node && isChange(learner, s, *span.previous)))
+      scored.push_back(std::move(s));
   }
   const int limit = node ? learner.options.max_per_node : learner.options.max_per_arc;
   std::vector<strategy::DomainConstraint> constraints;
@@ -394,7 +412,7 @@ std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner,
     // Screened on a thinned sample; written as fitted to every value.
     const Scored s =
         fitted(learner, *kept.candidate,
-               rangeValues(learner.demos, *kept.candidate, ranges, learner.options), node);
+               rangeValues(learner.demos, *kept.candidate, span.ranges, learner.options), node);
     constraints.push_back(constraintOf(s));
     report.constraints.push_back({strategy::toShortString(constraints.back()), s.fit.volume,
                                   s.workspace_ratio, s.sweep_ratio});
@@ -537,11 +555,11 @@ void checkOptions(const LearningOptions& o) {
   const bool ok = o.padding >= 0 && o.angle_padding_deg >= 0 && o.angle_padding_deg < 45 &&
                   o.min_node_size >= 0 && o.min_node_angle_deg >= 0 && o.min_node_angle_deg < 45 &&
                   o.workspace_margin >= 0 && o.max_workspace_ratio >= 0 && o.max_sweep_ratio >= 0 &&
-                  o.max_invariant_ratio >= 0 && o.max_per_arc >= 0 && o.max_per_node >= 0 &&
-                  o.max_axes_per_body >= 0 && o.duration_margin >= 0 && o.still_distance >= 0 &&
-                  o.still_angle_deg >= 0 && o.move_distance >= o.still_distance &&
-                  o.move_angle_deg >= o.still_angle_deg && o.smoothing_half_window_s >= 0 &&
-                  std::isfinite(o.smoothing_half_window_s);
+                  o.max_invariant_ratio >= 0 && o.max_change_ratio >= 0 && o.max_per_arc >= 0 &&
+                  o.max_per_node >= 0 && o.max_axes_per_body >= 0 && o.duration_margin >= 0 &&
+                  o.still_distance >= 0 && o.still_angle_deg >= 0 &&
+                  o.move_distance >= o.still_distance && o.move_angle_deg >= o.still_angle_deg &&
+                  o.smoothing_half_window_s >= 0 && std::isfinite(o.smoothing_half_window_s);
   if (!ok) throw UsageError("learnStrategy: options out of range");
 }
 
@@ -610,29 +628,34 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
   for (std::size_t d = 0; d < demos.size(); ++d) {
     learned.report.demos.push_back({demos[d].name, ids, keyframes[d]});
   }
+  std::vector<strategy::Arc> arcs;
+  std::vector<std::vector<std::string>> still_on(count - 1);
+  for (std::size_t k = 0; k + 1 < count; ++k) {
+    strategy::Arc& arc = arcs.emplace_back();
+    arc.from = ids[k];
+    arc.to = ids[k + 1];
+    arc.duration = durationOf(keyframes, k, options.duration_margin);
+    if (auto groups = movingGroups(smoothed, segmentRanges(demos, keyframes, k), options)) {
+      arc.moving = groups->first;
+      still_on[k] = groups->second;
+    }
+  }
   for (std::size_t k = 0; k < count; ++k) {
     strategy::Node node;
     node.id = ids[k];
     if (k > 0 && k + 1 < count) {
+      // What the arc into the node held still is where the previous node left it.
       ArcReport& report = learned.report.nodes.emplace_back(ArcReport{ids[k], ids[k], 0, 0, {}});
-      node.constraints =
-          learnConstraints(learner, nodeRanges(demos, keyframes, k), true, {}, report);
+      const Span span{nodeRanges(demos, keyframes, k), nodeRanges(demos, keyframes, k - 1)};
+      node.constraints = learnConstraints(learner, span, still_on[k - 1], report);
     }
     graph.nodes.push_back(std::move(node));
   }
   for (std::size_t k = 0; k + 1 < count; ++k) {
-    const SampleRanges ranges = segmentRanges(demos, keyframes, k);
-    strategy::Arc arc;
-    arc.from = ids[k];
-    arc.to = ids[k + 1];
-    arc.duration = durationOf(keyframes, k, options.duration_margin);
-    std::vector<std::string> still;
-    if (auto groups = movingGroups(smoothed, ranges, options)) {
-      arc.moving = groups->first;
-      still = groups->second;
-    }
+    strategy::Arc& arc = arcs[k];
     ArcReport& report = learned.report.arcs.emplace_back(ArcReport{arc.from, arc.to, 0, 0, {}});
-    arc.constraints = learnConstraints(learner, ranges, false, still, report);
+    arc.constraints =
+        learnConstraints(learner, {segmentRanges(demos, keyframes, k), {}}, still_on[k], report);
     graph.arcs.push_back(std::move(arc));
   }
   strategy::checkStructure(graph);

@@ -75,6 +75,53 @@ TEST(RegionMarginTest, NarrowsCapsRingsRoundRegionsAboutTheirCentreAndNodeBoxes)
   arc_box.arcs[0].constraints.push_back(graph.nodes[1].constraints[0]);
   EXPECT_EQ(withRegionMargin(arc_box, 0.1).arcs[0].constraints.back().region,
             graph.nodes[1].constraints[0].region);
+  strategy::StrategyGraph node_cylinder = graph;  // a node's cylinder: its height too
+  node_cylinder.nodes[1].constraints.push_back(graph.arcs[0].constraints[1]);
+  const auto& held = withRegionMargin(node_cylinder, 0.1).nodes[1].constraints.back().region;
+  EXPECT_DOUBLE_EQ(held.radius.hi, 0.027);
+  EXPECT_DOUBLE_EQ(held.z.lo, 0.048);
+  EXPECT_DOUBLE_EQ(held.z.hi, 0.272);
+  strategy::StrategyGraph timed = graph;  // durations: each finite interval
+  timed.arcs[0].duration = TimeUnion({{1, 2}, {4, std::numeric_limits<double>::infinity()}});
+  EXPECT_EQ(withRegionMargin(timed, 0.1).arcs[0].duration,
+            TimeUnion({{1.1, 1.9}, {4, std::numeric_limits<double>::infinity()}}));
+}
+
+TEST(RegionMarginTest, NarrowsAnArcsCylinderHeightWhereItStartsInsideTheSameCylinder) {
+  // start -> above -> tilted -> down: the cylinder of the node `above` holds on the arcs out of
+  // it and the next; the arc from the free start keeps its height, the arc into `down` reaches
+  // down's lower heights.
+  strategy::Region cylinder;
+  cylinder.type = strategy::RegionType::kCylinder;
+  cylinder.radius = {0, 0.03};
+  cylinder.z = {0.02, 0.30};
+  strategy::Region low = cylinder;
+  low.z = {0.0, 0.01};
+  strategy::StrategyGraph graph;
+  for (const char* id : {"start", "above", "tilted", "down"}) {
+    strategy::Node node;
+    node.id = id;
+    graph.nodes.push_back(node);
+  }
+  graph.nodes[1].constraints = {constraintWith(cylinder)};
+  graph.nodes[3].constraints = {constraintWith(low)};
+  for (std::size_t k = 0; k + 1 < graph.nodes.size(); ++k) {
+    strategy::Arc arc;
+    arc.from = graph.nodes[k].id;
+    arc.to = graph.nodes[k + 1].id;
+    arc.constraints = {constraintWith(cylinder)};
+    graph.arcs.push_back(arc);
+  }
+  const strategy::StrategyGraph narrowed = withRegionMargin(graph, 0.1);
+  const auto height = [&](std::size_t arc) { return narrowed.arcs[arc].constraints[0].region.z; };
+  EXPECT_EQ(height(0), cylinder.z);
+  EXPECT_DOUBLE_EQ(height(1).lo, 0.048);
+  EXPECT_DOUBLE_EQ(height(1).hi, 0.272);
+  EXPECT_DOUBLE_EQ(height(2).lo, 0.001);  // down's narrowed [0.001, 0.009]
+  EXPECT_DOUBLE_EQ(height(2).hi, 0.272);
+  strategy::StrategyGraph other_frame = graph;  // another cylinder: kept
+  other_frame.arcs[1].constraints[0].region.frame = "Cup";
+  EXPECT_EQ(withRegionMargin(other_frame, 0.1).arcs[1].constraints[0].region.z, cylinder.z);
 }
 
 TEST(RegionMarginTest, ZeroKeepsTheStrategyAndAFractionOfHalfOrMoreIsRefused) {

@@ -235,6 +235,44 @@ TEST(RegionFitTest, AxisAlignedValuesKeepTheAxisAlignedBox) {
   expectEncloses(fit, Quantity::kPosition, values);
 }
 
+/// A frame at `at`, turned by `deg` about x.
+Eigen::Isometry3d turnedAboutX(double deg, const Eigen::Vector3d& at = Eigen::Vector3d::Zero()) {
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  frame.linear() = Eigen::AngleAxisd(degToRad(deg), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  frame.translation() = at;
+  return frame;
+}
+
+TEST(RegionFitTest, TheRegionInTheFramesOwnAxesIsTakenWithinTheSlack) {
+  // Values of regions turned 3 degrees from the frame's axes: the optimum follows them, but a
+  // person meant the frame's axes (upright, a cup's axis), and those are near enough.
+  Rng rng(21);
+  const constraints::BoxRegion box(Eigen::Vector3d(-0.1, -0.1, -0.2),
+                                   Eigen::Vector3d(0.1, 0.1, 0.2));
+  const constraints::CylinderRegion cylinder({0, 0.05}, {0, 0.3});
+  const constraints::DirectionConeRegion cap({0, degToRad(20)});
+  const Eigen::Isometry3d turned = turnedAboutX(3, Eigen::Vector3d(0.3, 0.1, 0.5));
+  const struct {
+    RegionType type;
+    Quantity quantity;
+    Points values;
+  } cases[] = {{RegionType::kBox, Quantity::kPosition, samples(box, turned, 400, rng)},
+               {RegionType::kCylinder, Quantity::kPosition, samples(cylinder, turned, 400, rng)},
+               {RegionType::kCone, Quantity::kAxisZ, samples(cap, turned, 400, rng, false)}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(::testing::Message() << strategy::toString(c.type));
+    RegionFitOptions strict;
+    strict.axis_aligned_slack = 1;
+    const FittedRegion optimum = fitRegion(c.type, c.quantity, c.values, strict);
+    const FittedRegion aligned = fitRegion(c.type, c.quantity, c.values);
+    EXPECT_NEAR(optimum.region.offset.rpy_deg.x(), 3, 1);
+    EXPECT_TRUE(aligned.region.offset.rpy_deg.isZero());
+    EXPECT_GT(aligned.volume, optimum.volume);
+    EXPECT_LE(aligned.volume, RegionFitOptions{}.axis_aligned_slack * optimum.volume);
+    expectEncloses(aligned, c.quantity, c.values);
+  }
+}
+
 TEST(RegionFitTest, ForceBoxKeepsItsBoundsWithoutTranslation) {
   Rng rng(10);
   const constraints::BoxRegion known(Eigen::Vector3d(2, -0.5, 4), Eigen::Vector3d(3, 0.5, 9));

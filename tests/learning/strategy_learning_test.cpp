@@ -127,6 +127,19 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
     ASSERT_NE(opening, nullptr) << k;
     EXPECT_EQ(opening->region.frame, "Cup.opening") << k;
   }
+  // At the tilted node the bottle is tilted (a change from above the cup, where it was upright).
+  const auto* tilt = find(graph.nodes[3].constraints, "Bottle", Quantity::kAxisZ);
+  ASSERT_NE(tilt, nullptr);
+  EXPECT_EQ(tilt->region.frame, "world");
+  for (const double upright_deg : {0.0, 30.0, 180.0}) {
+    const Eigen::Vector3d up(std::sin(degToRad(upright_deg)), 0, std::cos(degToRad(upright_deg)));
+    EXPECT_EQ(outside(*tilt, {Eigen::VectorXd(up)}), 1) << upright_deg;
+  }
+  // Once placed, the cup is held still: the later nodes say nothing of it.
+  for (const std::size_t k : {2u, 3u, 4u}) {
+    for (const auto& c : graph.nodes[k].constraints)
+      EXPECT_NE(c.object.substr(0, 3), "Cup") << k << " " << strategy::toShortString(c);
+  }
   // Neither the recorded but fixed Table nor the hands holding the objects are constrained.
   for (const auto& arc : graph.arcs) {
     for (const auto& c : arc.constraints) {
@@ -134,7 +147,7 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
       EXPECT_NE(c.object.front(), 'H') << strategy::toShortString(c);
     }
   }
-  // Durations cover the demonstrated ones: from the shortest to the longest and 25% more.
+  // Durations cover the demonstrated ones: from the shortest to the longest and a margin more.
   for (std::size_t k = 0; k < graph.arcs.size(); ++k) {
     double shortest = 1e9, longest = 0;
     for (const auto& keys : demos.keyframes) {
@@ -144,9 +157,28 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
     }
     ASSERT_EQ(graph.arcs[k].duration.intervals().size(), 1u);
     EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].lo, shortest) << k;
-    EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].hi, longest * 1.25) << k;
+    EXPECT_DOUBLE_EQ(graph.arcs[k].duration.intervals()[0].hi,
+                     longest * (1 + LearningOptions{}.duration_margin))
+        << k;
   }
   expectHoldsOnTraining(graph, demos);
+}
+
+TEST(StrategyLearningTest, ANodeKeepsAChangeItsArcMakesThoughTheRegionIsWide) {
+  // With a workspace ratio no region meets, only changes are kept at nodes: the tilt at the
+  // tilted node (upright before), and nothing without the change criterion.
+  const Demos demos = pourDemos(2);
+  LearningOptions options;
+  options.max_workspace_ratio = 1e-12;
+  const auto tilt_of = [&](const LearningOptions& o) {
+    return find(learnStrategy(demos.demos, demos.keyframes, o).strategy.nodes[3].constraints,
+                "Bottle", Quantity::kAxisZ);
+  };
+  const auto* tilt = tilt_of(options);
+  ASSERT_NE(tilt, nullptr);
+  EXPECT_EQ(outside(*tilt, {Eigen::VectorXd(Eigen::Vector3d::UnitZ())}), 1);
+  options.max_change_ratio = 0;
+  EXPECT_EQ(tilt_of(options), nullptr);
 }
 
 TEST(StrategyLearningTest, TheStrategyRoundTripsThroughTheReader) {

@@ -18,7 +18,8 @@
 ///   those of the mapped node, or of the learned arcs between the true arc's mapped nodes. A
 ///   true constraint with no such learned one, or any without a node map, is unmatched;
 /// - coverage: each held-out demonstration aligned to the learned node count (its keyframes
-///   withheld), demonstrationCoverage pooled over them;
+///   withheld), demonstrationCoverage pooled over them, each filtered as learning filters its
+///   demonstrations (smoothedDemonstration: the motion is measured, not the sensor noise);
 /// - planning: in `new_scenes` placements of the plan scene (placedScene with the robot check)
 ///   the learned strategy is planned (planStrategy from the scene's start configuration) and,
 ///   with a node map, the plan is validated against the TRUE strategy, each true node at its
@@ -99,6 +100,10 @@ struct LearnEvalRow {
   /// Why the first new scene failed, when it did by bad input or the true strategy (else
   /// empty; a plan not found in the budget leaves no note).
   std::string plan_note;
+  /// Per new scene, in order: "satisfies the true strategy", "not planned in the budget",
+  /// "refused: WHY", "not checked (no node map)" or "true strategy: KIND WHERE WHAT by AMOUNT
+  /// at t = T s" (the first violation of the plan).
+  std::vector<std::string> plan_outcomes;
   strategy::StrategyGraph learned;  ///< the learned strategy
 };
 

@@ -8,10 +8,11 @@
 /// of those bounds, as a person's would, and still satisfy the true strategy (each narrowed
 /// region lies inside the true one).
 ///
-/// Only caps, rings and node boxes are narrowed: an arc's region and the regions of its end nodes
-/// must keep a common part, and narrowing other bounds breaks that (a descent whose arc allows
-/// heights down to the node's target height, fingers closing from a joint bound, a node tilted to
-/// 130° in an arc that allows 135°). Caps narrowed by one factor stay nested when they were.
+/// Only caps, rings, radii, nodes' boxes, cylinder heights where an arc starts inside the same
+/// narrowed cylinder, and durations are narrowed: an arc's region and the regions of its end
+/// nodes must keep a common part, and narrowing an arc's other bounds breaks that (a descent whose
+/// arc allows heights down to the node's target height, fingers closing from a joint bound). Caps
+/// narrowed by one factor stay nested when they were.
 
 #include "stratagem/strategy/strategy_graph.h"
 
@@ -22,8 +23,14 @@ namespace stratagem::demos {
 /// tilted between two angles) to [a + f (b - a), b - f (b - a)], and every cylinder and sphere
 /// whose radius is [0, r] (r finite) narrowed to [0, (1 - fraction) r]; and every box of a node
 /// (a place to reach, inside what its arcs allow) narrowed by f w on each side of every
-/// component of finite width w > 0. Everything else is kept (arcs' boxes bound the way there:
-/// a descent to the node's height).
+/// component of finite width w > 0, every cylinder of a node likewise along its axis (z); and
+/// every arc's durations likewise (a person takes neither the least nor the most time allowed).
+/// An arc's cylinder is narrowed along its axis too where the arc starts inside the same
+/// narrowed cylinder (object, quantity, frame and offset): its start node's own, or, when one
+/// arc leads into that node, the one that arc holds; never past its end nodes' heights (a
+/// bottle kept well below the top of the cylinder above a cup while it tilts, while a descent
+/// from a free start keeps all its height).
+/// Everything else is kept (arcs' boxes bound the way there: a descent to the node's height).
 /// Throws UsageError for a fraction outside [0, 0.5).
 strategy::StrategyGraph withRegionMargin(strategy::StrategyGraph strategy, double fraction);
 

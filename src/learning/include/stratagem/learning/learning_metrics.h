@@ -28,7 +28,9 @@
 /// inside when every constraint of the arc holds on it (an arc without constraints holds every
 /// sample); a node's sample, the one nearest its time, when every constraint of the node does.
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -82,6 +84,12 @@ RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
 RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
                             const strategy::DomainConstraint& truth, const Demonstration& demo,
                             double time, const OverlapOptions& options = {});
+
+/// Per value, whether it lies in the constraint's region at its offset: values as
+/// constrainedValues measures them in the constraint's frame. Throws UsageError as makeRegion
+/// does for a region that does not fit the quantity.
+std::vector<char> holdsOn(const strategy::DomainConstraint& constraint,
+                          std::span<const Eigen::VectorXd> values);
 
 /// How much of a demonstration one arc's or node's constraints hold.
 struct SegmentCoverage {

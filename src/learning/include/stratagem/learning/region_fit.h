@@ -7,7 +7,8 @@
 /// Per type and quantity (FORMATS.md "Constrained regions"):
 /// - box: the axis-aligned box of the values in the reference frame (closed form), and an
 ///   oriented box whose rotation is optimised (3 parameters, from the identity and from the
-///   principal axes of the values); the smaller volume is kept (the axis-aligned one on a tie).
+///   principal axes of the values); the axis-aligned one is kept unless the oriented one is
+///   smaller than it by more than RegionFitOptions::axis_aligned_slack.
 ///   Joints: the per-joint box (radians or metres, `min`/`max`), volume the product of widths.
 ///   Orientation (values: URDF rpy in radians): the smallest arc of each angle modulo 2 pi,
 ///   written in degrees (`min_deg`/`max_deg`), in the reference frame (no optimised rotation).
@@ -16,8 +17,10 @@
 ///   values and the reference z axis) with, for each axis, the exact smallest enclosing circle
 ///   of the values projected across it as the centre; then axis and centre together
 ///   (4 parameters), which can only shrink the volume (an annulus, the paper's example, has a
-///   better centre than its enclosing circle's). Radius [r_in, r_out] from the distances to the
-///   axis, z [z_min, z_max] along it. Volume pi (r_out^2 - r_in^2) (z_max - z_min).
+///   better centre than its enclosing circle's). The cylinder about the reference z axis, centred
+///   at the smallest circle enclosing the values across it, is taken within
+///   RegionFitOptions::axis_aligned_slack of that optimum. Radius [r_in, r_out] from the distances
+///   to the axis, z [z_min, z_max] along it. Volume pi (r_out^2 - r_in^2) (z_max - z_min).
 /// - cone on a direction quantity (axis_*, velocity, force, torque): the values' directions
 ///   (zero vectors have none and are left out, see FittedRegion::ignored); the axis is
 ///   optimised (2 parameters, from the axis of the narrowest cap holding the directions — the
@@ -76,12 +79,18 @@ struct RegionFitOptions {
   /// An inner bound is kept only when the hole takes at least this fraction of the volume of
   /// the region without it; in [0, 1] (0 keeps every inner bound, 1 only exact shells).
   double min_inner_fraction = 0.1;
-  /// A direction cone about the frame's own z axis (or its opposite) is taken instead of the
-  /// optimised one when its solid angle is at most this many times the optimum's: a cone about
-  /// a named axis (in the world: gravity, "upright") is what a person means and transfers, while
-  /// the optimum leans towards where a few demonstrations happened to go. >= 1 (1: only when as
-  /// small).
-  double axis_aligned_slack = 1.5;
+  /// Whether a direction cone about an optimised axis may be a ring (keep an inner bound); when
+  /// false only the cone about the frame's own z axis may (a tilt from upright). A few values,
+  /// as a few demonstrations give at a node, always lie on some circle: the thin ring through
+  /// three directions says nothing of where else the direction may go.
+  bool inner_off_axis = true;
+  /// A region in the frame's own axes is taken instead of the optimised one when its volume is
+  /// at most this many times the optimum's: the direction cone about the frame's z axis (or its
+  /// opposite), the box with the frame's axes, the cylinder about its z axis. A region about a
+  /// named axis (in the world: gravity, "upright"; a cup's axis) is what a person means and
+  /// transfers, while the optimum leans towards where a few demonstrations happened to go.
+  /// >= 1 (1: only when as small).
+  double axis_aligned_slack = 2.0;
   /// Seed of the random point order of the enclosing-ball solver (the fit does not depend on
   /// it beyond rounding; the same seed gives the same fit).
   std::uint64_t seed = 1;

@@ -60,16 +60,20 @@
 ///
 /// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
 /// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg (one
-/// demonstration gives a point, which no planner reaches exactly); positions as boxes and
-/// spheres only (through a few points a cylinder fits a thin shell that says nothing more),
-/// no velocities (a node is an instant). `start` and `end` get none (the start is where the
-/// robot is).
+/// demonstration gives a point, which no planner reaches exactly); positions not as cones
+/// (through a few points a solid cone fits a sliver), no velocities (a node is an instant).
+/// A node constrains only what the arc into it moves: a body that arc holds still (a group
+/// not in its `moving`) is where the previous node left it, and would only take a slot. A
+/// node's region is also informative when it is a change the arc into it makes: none of the
+/// previous node's values lie in it and V / W <= max_change_ratio (a bottle tilted at the
+/// "tilted" node: the tilt ring is wide, but the bottle was upright before). `start` and
+/// `end` get none (the start is where the robot is).
 /// Durations: arc k allows [min, max * (1 + m)] of the demonstrated durations of segment k,
 /// m = duration_margin, and at least 0.05 s: never faster than the fastest demonstration (the
 /// demonstrations may go as fast as the task allows, and a planner reaches a node as soon as it
 /// may, so a lower bound it got below would be broken), and some room above the slowest (one
 /// demonstration gives one duration; a planner on a tick grid, searching for a path, needs
-/// width, and rarely needs it at the top).
+/// width; little, since a plan slower than that may break the task's own bound).
 /// `moving`: the hand TCPs H<n> and hands G<n> that move on the segment in at least half of
 /// the demonstrations (TCP more than move_distance or move_angle_deg from where it was at the
 /// segment's start, joints more than move_angle_deg); every other group is held still (a hand
@@ -93,20 +97,21 @@ struct LearningOptions {
   std::string strategy_name = "learned";  ///< the `strategy:` name written
   std::filesystem::path robot;            ///< default robot setup written (may be empty)
   std::filesystem::path scene;            ///< default scene written (may be empty)
-  double padding = 0.005;                 ///< added to every region's outer bounds (m, m/s, N, rad)
-  double angle_padding_deg = 1.0;         ///< added to every cone's and angle box's bounds
-  double min_node_size = 0.005;           ///< least padding of node regions (m, m/s, N, rad)
-  double min_node_angle_deg = 2.0;        ///< least angle padding of node regions
+  double padding = 0.001;                 ///< added to every region's outer bounds (m, m/s, N, rad)
+  double angle_padding_deg = 0.5;         ///< added to every cone's and angle box's bounds
+  double min_node_size = 0.003;           ///< least padding of node regions (m, m/s, N, rad)
+  double min_node_angle_deg = 1.0;        ///< least angle padding of node regions
   double workspace_margin = 0.1;          ///< grows the workspace box on each side
   double max_workspace_ratio = 0.1;       ///< largest V / W of an informative region
   double max_sweep_ratio = 0.33;          ///< largest V / V_all of an informative region
   double max_invariant_ratio = 0.01;      ///< largest V / W of a direction cone held throughout
+  double max_change_ratio = 0.75;         ///< largest V / W of a node's change (file comment)
   int max_per_arc = 3;                    ///< constraints kept per arc, >= 0
   int max_per_node = 2;                   ///< constraints kept per node, >= 0
   int max_axes_per_body = 2;              ///< axis constraints kept per body and arc or node, >= 0
   bool position_cones = false;            ///< fit solid cones to positions too
   bool velocity = true;                   ///< learn velocity constraints
-  double duration_margin = 0.25;          ///< relative widening of the duration upper bounds, >= 0
+  double duration_margin = 0.15;          ///< relative widening of the duration upper bounds, >= 0
   double still_distance = 0.01;           ///< a TCP or pose moving less is still
   double still_angle_deg = 5.0;           ///< a TCP, pose or joint turning less is still
   double move_distance = 0.03;            ///< a TCP moving more moves
@@ -114,7 +119,7 @@ struct LearningOptions {
   ConstrainedValueOptions values;         ///< velocity window
   /// Half-window of the moving average that filters sensor noise out of every demonstration
   /// before any value is measured (smoothing.h), seconds, >= 0 (0: none).
-  double smoothing_half_window_s = 0.05;
+  double smoothing_half_window_s = 0.1;
   std::uint64_t seed = 1;  ///< seed of the region fits
 };
 
