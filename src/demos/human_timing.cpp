@@ -142,20 +142,27 @@ HumanMotion planTimedMotion(const planning::Plan& plan, const std::vector<Tick>&
   for (const auto& [node, tick] : plan.node_ticks)
     motion.node_times[node] = static_cast<double>(tick) * plan.tick_seconds;
   const auto last = static_cast<double>(events.back());
-  for (long k = 0;; ++k) {
-    const double tick = std::min(static_cast<double>(k) * period / plan.tick_seconds, last);
+  for (const double t : sampleTimes(last * plan.tick_seconds, period)) {
+    const double tick = std::min(t / plan.tick_seconds, last);
     const auto below = static_cast<std::size_t>(std::floor(tick));
     const std::size_t above = std::min(below + 1, plan.configurations.size() - 1);
     const double u = tick - static_cast<double>(below);
-    motion.times.push_back(tick * plan.tick_seconds);
+    motion.times.push_back(t);
     motion.configurations.push_back(plan.configurations[below] +
                                     u * (plan.configurations[above] - plan.configurations[below]));
-    if (tick >= last) break;
   }
   return motion;
 }
 
 }  // namespace
+
+std::vector<double> sampleTimes(double end, double period) {
+  std::vector<double> times;
+  for (long k = 0; static_cast<double>(k) * period < end - period / 2; ++k)
+    times.push_back(static_cast<double>(k) * period);
+  times.push_back(end);
+  return times;
+}
 
 void checkTimingOptions(const TimingOptions& o) {
   auto require = [](bool ok, const char* what) {
@@ -243,8 +250,7 @@ HumanMotion humanLikeMotion(const robot::RobotModel& robot, const strategy::Stra
 
   const double end = clock.node[n - 1];
   std::size_t event = 1;
-  for (long k = 0;; ++k) {
-    const double t = std::min(static_cast<double>(k) * period, end);
+  for (const double t : sampleTimes(end, period)) {
     while (event + 1 < n && t > clock.depart[event]) ++event;
     motion.times.push_back(t);
     if (t <= clock.depart[event - 1]) {
@@ -257,7 +263,6 @@ HumanMotion humanLikeMotion(const robot::RobotModel& robot, const strategy::Stra
                        minimumJerk(u) * (length[events[event]] - length[events[event - 1]]);
       motion.configurations.push_back(pointAt(path, length, events[event - 1], events[event], s));
     }
-    if (t >= end) break;
   }
   return motion;
 }

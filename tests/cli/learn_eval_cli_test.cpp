@@ -57,6 +57,11 @@ TEST(LearnEvalCliTest, ScoresEachTrainingCountInATableAndJson) {
   EXPECT_EQ(row["regions"]["constraints"].size(), 4u);
   EXPECT_GT(row["coverage"]["samples"].get<int>(), 100);
   EXPECT_EQ(row["planning"]["scenes"], 1);
+  // One outcome per scene, in the JSON and the table's notes.
+  ASSERT_EQ(row["planning"]["outcomes"].size(), 1u);
+  const std::string outcome = row["planning"]["outcomes"][0];
+  EXPECT_EQ(outcome == "satisfies the true strategy", row["planning"]["satisfied"] == 1) << outcome;
+  EXPECT_NE(run.out.find("n = 1, scene 1: " + outcome), std::string::npos) << run.out;
   EXPECT_GT(row["learning_s"].get<double>(), 0.0);
 }
 

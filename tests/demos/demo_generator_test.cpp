@@ -160,6 +160,21 @@ TEST(PlacedSceneTest, MovesTheObjectsOnTheTableWithinTheJitter) {
   EXPECT_THROW(placedScene(task.scene, -0.01, zero), UsageError);
 }
 
+TEST(HumanTimingTest, SampleTimesStrictlyIncreaseToTheEnd) {
+  // 18.56 s at 100 Hz: 1856 * 0.01 and 18.56 differ by a rounding; one sample of them is kept.
+  for (const double end : {18.56, 18.565, 0.0, 1.0}) {
+    const std::vector<double> times = sampleTimes(end, 0.01);
+    EXPECT_EQ(times.front(), 0.0) << end;
+    EXPECT_EQ(times.back(), end) << end;
+    for (std::size_t k = 1; k < times.size(); ++k) {
+      ASSERT_GE(times[k] - times[k - 1], 0.005 - 1e-12) << end << " " << k;
+      ASSERT_LE(times[k] - times[k - 1], 0.015 + 1e-12) << end << " " << k;
+    }
+  }
+  EXPECT_EQ(sampleTimes(18.56, 0.01).size(), 1857u);
+  EXPECT_EQ(sampleTimes(0.0, 0.01).size(), 1u);
+}
+
 TEST(HumanTimingTest, DurationsNoHumanTimingKeepsAreKeptAllTheSame) {
   // Every arc of the slide is held to exactly the planned duration: pauses and time warping
   // cannot keep that, so the timing falls back (blended fully to the plan's durations, or the
@@ -180,6 +195,12 @@ TEST(HumanTimingTest, DurationsNoHumanTimingKeepsAreKeptAllTheSame) {
   Rng rng(1);
   const HumanMotion motion = humanLikeMotion(task.robot, task.expanded, plan, {}, rng);
   EXPECT_EQ(motion.human_share, 0.0);
+  // Sampled at 100 Hz on the plan's 0.01 s ticks: every time a new one, the last the end's.
+  for (std::size_t k = 1; k < motion.times.size(); ++k) {
+    ASSERT_GT(motion.times[k], motion.times[k - 1]) << k;
+    ASSERT_LE(motion.times[k] - motion.times[k - 1], 0.01 + 1e-12) << k;
+  }
+  EXPECT_EQ(motion.times.back(), motion.node_times.at(task.expanded.target().id));
   EXPECT_TRUE(keepsTemporalConstraints(task.expanded, motion.node_times, 1e-6));
   const auto report = validation::validate(task.expanded, task.robot, task.scene,
                                            asTrajectory(task, motion), samplesOnly());

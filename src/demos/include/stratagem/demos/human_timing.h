@@ -33,6 +33,11 @@ struct TimingOptions {
   double min_segment_s = 0.6;
 };
 
+/// Sample times 0, period, 2 period, ... and `end` last (end >= 0, period > 0): a regular
+/// sample closer to the end than half a period is left out, so that no two times are equal
+/// or a hair apart (and written as one).
+std::vector<double> sampleTimes(double end, double period);
+
 /// Throws UsageError naming the option when one is out of range.
 void checkTimingOptions(const TimingOptions& options);
 
