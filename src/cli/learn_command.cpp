@@ -30,6 +30,7 @@ struct LearnOptions {
   std::filesystem::path segmenter = STRATAGEM_DATA_DIR "/models/segmenter.json";  ///< model
   bool true_keyframes = false;         ///< use the demonstrations' own keyframes, not the segmenter
   learning::LearningOptions learning;  ///< padding, thresholds, robot and scene defaults
+  learning::AlignmentOptions alignment;  ///< how the segmenter's keyframes are aligned
 };
 
 /// The true keyframes of a demonstration as a chain: its first and last times added when the
@@ -63,7 +64,7 @@ std::vector<std::vector<double>> keyframesOf(const std::vector<learning::Demonst
     return keyframes;
   }
   const learning::SegmenterModel model = learning::loadSegmenter(options.segmenter);
-  return learning::alignDemonstrations(model, demos).keyframes;
+  return learning::alignDemonstrations(model, demos, options.alignment).keyframes;
 }
 
 void writeText(const std::filesystem::path& file, const std::string& text) {
@@ -138,6 +139,10 @@ RegisteredCommand addLearn(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--true-keyframes", options->true_keyframes,
                 "Use the demonstrations' true keyframes instead of the segmenter");
+  cmd->add_option("--refinements", options->alignment.max_refinements,
+                  "Rounds of the alignment's segment-descriptor refinement (0: evidence alone)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--robot", options->learning.robot, "Robot setup written as the default");
   cmd->add_option("--scene", options->learning.scene, "Scene written as the default");
   cmd->add_option("--name", options->learning.strategy_name, "Strategy name")

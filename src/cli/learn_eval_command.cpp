@@ -203,6 +203,10 @@ RegisteredCommand addLearnEval(CLI::App& app) {
   cmd->add_option("--segmenter", options->segmenter, "Segmenter model JSON")->capture_default_str();
   cmd->add_flag("--true-keyframes", e.true_keyframes,
                 "Learn from the true keyframes (bypass the segmenter: constraint learning alone)");
+  cmd->add_option("--refinements", e.alignment.max_refinements,
+                  "Rounds of the alignment's segment-descriptor refinement (0: evidence alone)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--json", options->json, "Write stratagem.learn-eval/1 JSON here");
   addPlannerParameters(cmd, e.parameters);
   cmd->add_option("--package-path", options->package_paths,

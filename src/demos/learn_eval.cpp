@@ -198,7 +198,7 @@ void matchConstraints(const strategy::StrategyGraph& truth, const strategy::Stra
 /// Coverage of the held-out demonstrations, each aligned alone to the learned node count.
 void scoreCoverage(const Context& context, const std::vector<Demonstration>& held_out,
                    LearnEvalRow& row) {
-  learning::AlignmentOptions alignment;
+  learning::AlignmentOptions alignment = context.options.alignment;
   alignment.nodes = row.nodes;
   for (std::size_t d = 0; d < held_out.size(); ++d) {
     context.report("scoring", row.train, static_cast<int>(d), static_cast<int>(held_out.size()));
@@ -305,7 +305,9 @@ LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration
   if (context.options.true_keyframes) {
     for (const Demonstration& demo : truths) keyframes.push_back(*demo.keyframes);
   } else {
-    keyframes = learning::alignDemonstrations(context.segmenter, withheld, {}).keyframes;
+    keyframes =
+        learning::alignDemonstrations(context.segmenter, withheld, context.options.alignment)
+            .keyframes;
   }
   learning::LearnedStrategy learned =
       learning::learnStrategy(withheld, keyframes, context.options.learning);

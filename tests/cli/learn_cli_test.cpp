@@ -75,6 +75,13 @@ TEST(LearnCliTest, FindsTheKeyframesWithASegmenterModel) {
   EXPECT_GE(nodes, 2u);
   for (const auto& demo : json["demos"]) EXPECT_EQ(demo["keyframes"].size(), nodes);
   EXPECT_EQ(json["arcs"].size(), nodes - 1);
+  // The alignment's refinement on, and a negative round count refused.
+  const std::string rest = " --segmenter '" + model.string() + "' -o '" +
+                           (dir.path() / "refined.yaml").string() + "' --refinements ";
+  EXPECT_EQ(runStratagem("learn" + demos + rest + "5").exit_code, 0);
+  const RunResult negative = runStratagem("learn" + demos + rest + "-1");
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_NE(negative.err.find("--refinements"), std::string::npos) << negative.err;
 }
 
 TEST(LearnCliTest, TheShippedSegmenterFindsTheNodesOfDemonstrationsMadeElsewhere) {

@@ -15,6 +15,13 @@ namespace {
 using test::demonstrate;
 using test::DemoStyle;
 
+/// The alignment with the segment-descriptor refinement on (off by default).
+AlignmentOptions refined() {
+  AlignmentOptions options;
+  options.max_refinements = 5;
+  return options;
+}
+
 const SegmenterModel& trainedModel() {
   static const SegmenterModel model = trainSegmenter(test::trainingDemonstrations(1, 10));
   return model;
@@ -53,7 +60,7 @@ void expectMatchesTruth(const Alignment& alignment, const std::vector<Demonstrat
 TEST(AlignmentTest, AlignsEveryDemonstrationToTheTrueNodes) {
   for (const std::uint64_t task : {11u, 12u, 13u}) {
     const std::vector<Demonstration> demos = taskDemonstrations(task);
-    const Alignment alignment = alignDemonstrations(trainedModel(), demos);
+    const Alignment alignment = alignDemonstrations(trainedModel(), demos, refined());
     EXPECT_EQ(alignment.nodes, 5) << "task " << task;
     expectMatchesTruth(alignment, demos);
     EXPECT_EQ(alignment.consensus.size(), 4u);
@@ -66,17 +73,16 @@ TEST(AlignmentTest, TheExtraStopAndTheWeakKeyframeMisleadPlainDetection) {
   // too many or the one with the weak keyframe one too few, in at least one task.
   int misdetected = 0;
   for (const std::uint64_t task : {11u, 12u, 13u}) {
-    const Alignment alignment = alignDemonstrations(trainedModel(), taskDemonstrations(task));
+    const Alignment alignment =
+        alignDemonstrations(trainedModel(), taskDemonstrations(task), refined());
     misdetected += alignment.detected[2].size() != 5 || alignment.detected[4].size() != 5;
   }
   EXPECT_GE(misdetected, 1);
 }
 
 TEST(AlignmentTest, ConsensusOutvotesASpuriousNodeWithoutDescriptors) {
-  const std::vector<Demonstration> demos = taskDemonstrations(12);
-  AlignmentOptions options;
-  options.max_refinements = 0;
-  const Alignment alignment = alignDemonstrations(trainedModel(), demos, options);
+  // The default options: evidence alone.
+  const Alignment alignment = alignDemonstrations(trainedModel(), taskDemonstrations(12));
   EXPECT_EQ(alignment.nodes, 5);
   EXPECT_EQ(alignment.refinements, 0);
   EXPECT_TRUE(alignment.consensus.empty());
@@ -101,21 +107,20 @@ bool matchesTruth(const Alignment& alignment, const std::vector<Demonstration>& 
 TEST(AlignmentTest, SegmentDescriptorsPickTheTrueNodeOverTheExtraStop) {
   // By evidence alone the extra stop may replace a true node (it looks like one); the
   // segments' agreement with the other demonstrations puts it right.
-  AlignmentOptions evidence_only;
-  evidence_only.max_refinements = 0;
+  const AlignmentOptions evidence_only;  // the default
   int wrong_by_evidence = 0;
   for (const std::uint64_t task : {11u, 12u, 13u, 14u, 15u}) {
     const std::vector<Demonstration> demos = taskDemonstrations(task);
     wrong_by_evidence +=
         !matchesTruth(alignDemonstrations(trainedModel(), demos, evidence_only), demos);
-    EXPECT_TRUE(matchesTruth(alignDemonstrations(trainedModel(), demos), demos)) << task;
+    EXPECT_TRUE(matchesTruth(alignDemonstrations(trainedModel(), demos, refined()), demos)) << task;
   }
   EXPECT_GE(wrong_by_evidence, 1);
 }
 
 TEST(AlignmentTest, OneDemonstrationIsPlainDetection) {
   const std::vector<Demonstration> demos = {taskDemonstrations(11)[0]};
-  const Alignment alignment = alignDemonstrations(trainedModel(), demos);
+  const Alignment alignment = alignDemonstrations(trainedModel(), demos, refined());
   EXPECT_EQ(alignment.keyframes.front(), detectKeyframes(trainedModel(), demos.front()));
   EXPECT_EQ(alignment.nodes, static_cast<int>(alignment.keyframes.front().size()));
   expectMatchesTruth(alignment, demos);
@@ -123,7 +128,7 @@ TEST(AlignmentTest, OneDemonstrationIsPlainDetection) {
 
 TEST(AlignmentTest, GivenNodeCountIsPlacedInEveryDemonstration) {
   const std::vector<Demonstration> demos = taskDemonstrations(13);
-  AlignmentOptions options;
+  AlignmentOptions options = refined();
   options.nodes = 5;
   const Alignment alignment = alignDemonstrations(trainedModel(), demos, options);
   EXPECT_TRUE(alignment.evidence_by_nodes.empty());
@@ -140,15 +145,16 @@ TEST(AlignmentTest, GivenNodeCountIsPlacedInEveryDemonstration) {
 
 TEST(AlignmentTest, IsDeterministic) {
   const std::vector<Demonstration> demos = taskDemonstrations(11);
-  const Alignment a = alignDemonstrations(trainedModel(), demos);
-  const Alignment b = alignDemonstrations(trainedModel(), demos);
+  const Alignment a = alignDemonstrations(trainedModel(), demos, refined());
+  const Alignment b = alignDemonstrations(trainedModel(), demos, refined());
   EXPECT_EQ(a.keyframes, b.keyframes);
   EXPECT_EQ(a.scores, b.scores);
   EXPECT_EQ(a.consensus, b.consensus);
 }
 
 TEST(AlignmentTest, DescribesSegmentsByWhatMoves) {
-  const Alignment alignment = alignDemonstrations(trainedModel(), taskDemonstrations(11));
+  const Alignment alignment =
+      alignDemonstrations(trainedModel(), taskDemonstrations(11), refined());
   const std::vector<std::string> names = {"Cup.path", "Cup.rotation", "G1.aperture"};
   ASSERT_EQ(alignment.descriptor_names, names);
   double path = 0.0, aperture = 0.0;
@@ -179,7 +185,7 @@ TEST(AlignmentTest, RefusesBadInput) {
   for (auto& [entity, poses] : shortest.poses) poses.resize(20);
   for (auto& [hand, joints] : shortest.joints) joints.resize(20);
   try {
-    alignDemonstrations(trainedModel(), demos);
+    alignDemonstrations(trainedModel(), demos, refined());
     ADD_FAILURE() << "a 0.2 s demonstration was aligned";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().file, "task_3");

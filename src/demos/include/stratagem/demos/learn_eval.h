@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "stratagem/demos/demo_generator.h"
+#include "stratagem/learning/alignment.h"
 #include "stratagem/learning/learning_metrics.h"
 #include "stratagem/learning/segmenter.h"
 #include "stratagem/learning/strategy_learning.h"
@@ -54,8 +55,9 @@ struct LearnEvalOptions {
   double scene_yaw_deg = kDefaultPlacementYawDeg;  ///< and its yaw, >= 0
   /// The demonstrations (count and seed are set from the options above).
   DemoGenOptions generator;
-  learning::LearningOptions learning;  ///< how the strategy is learned
-  learning::OverlapOptions overlap;    ///< Monte Carlo IoU samples and seed
+  learning::LearningOptions learning;    ///< how the strategy is learned
+  learning::AlignmentOptions alignment;  ///< how the segmenter's keyframes are aligned
+  learning::OverlapOptions overlap;      ///< Monte Carlo IoU samples and seed
   /// Learn from the true keyframes instead of the segmenter's alignment, for the training and
   /// the held-out demonstrations alike: the figures then measure constraint learning alone.
   bool true_keyframes = false;

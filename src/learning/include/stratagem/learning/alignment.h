@@ -28,7 +28,7 @@
 ///    with the consensus, -|d - c|^2 / (2 sigma^2) per segment, and the consensus recomputed, until
 ///    nothing changes (at most max_refinements rounds). A spurious or a missed peak in one
 ///    demonstration thereby does not shift its later nodes: the placement whose segments look like
-///    everyone else's wins.
+///    everyone else's wins. Off by default (AlignmentOptions::max_refinements).
 /// A single demonstration without AlignmentOptions::nodes is plain detection (its keyframes
 /// are detectKeyframes'); with `nodes`, steps 3 and 4 as above.
 
@@ -48,9 +48,13 @@ inline constexpr double kMaxNodeEvidence = 20.0;
 struct AlignmentOptions {
   /// Threshold of the plain detections and the minimum separation of all nodes.
   KeyframeDetectionOptions detection;
-  std::optional<int> nodes;             ///< K (>= 2) for every demonstration; consensus if unset
-  double descriptor_sigma = 0.05;       ///< sigma of the segment agreement term, > 0
-  int max_refinements = 5;              ///< rounds of step 4, >= 0 (0: evidence alone)
+  std::optional<int> nodes;        ///< K (>= 2) for every demonstration; consensus if unset
+  double descriptor_sigma = 0.05;  ///< sigma of the segment agreement term, > 0
+  /// Rounds of step 4, >= 0; 0 (the default): evidence alone. The refinement puts right a
+  /// demonstration with an extra stop among ones that agree, but path shares mislead it on
+  /// paths that wander (planned ones, several metres of hand path for half a metre's move):
+  /// on 10 demo-gen pour-ins it cut the keyframe F1 from 0.78 to 0.55.
+  int max_refinements = 0;
   double still_path_metres = 0.02;      ///< an entity whose whole path is shorter does not move
   double still_rotation_radians = 0.1;  ///< likewise for its total rotation angle
   double still_joint_radians = 0.05;    ///< a hand whose mean joint value ranges less is still
