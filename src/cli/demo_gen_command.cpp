@@ -143,6 +143,9 @@ RegisteredCommand addDemoGen(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--attempts", g.attempts, "Placements and plans tried per demonstration")
       ->capture_default_str();
+  cmd->add_option("--plans", g.plans,
+                  "Plans per demonstration; the shortest joint-space path is kept")
+      ->capture_default_str();
   cmd->add_option("--shortcut", g.shortcut_attempts,
                   "Shortcut attempts on the planned path (0: keep it as planned)")
       ->capture_default_str();

@@ -49,6 +49,36 @@ std::optional<planning::Plan> planAttempt(const robot::RobotModel& robot, const 
   return plan;
 }
 
+/// The joint-space length of a plan's path.
+double pathLength(const planning::Plan& plan) {
+  double length = 0;
+  for (std::size_t k = 1; k < plan.configurations.size(); ++k)
+    length += (plan.configurations[k] - plan.configurations[k - 1]).norm();
+  return length;
+}
+
+/// A plan and the planner seed that made it.
+struct SeededPlan {
+  planning::Plan plan;
+  std::uint64_t seed = 0;
+};
+
+/// The shortest of options.plans plans in the placed scene (the first with the attempt's
+/// planner seed, the others with seeds drawn from `rng`); nullopt when none planned.
+std::optional<SeededPlan> shortestPlan(const robot::RobotModel& robot, const robot::Scene& scene,
+                                       const strategy::StrategyGraph& narrowed,
+                                       const DemoGenOptions& options, std::uint64_t planner_seed,
+                                       Rng& rng) {
+  std::optional<SeededPlan> best;
+  for (int k = 0; k < options.plans; ++k) {
+    const std::uint64_t seed = k == 0 ? planner_seed : rng.next();
+    auto plan = planAttempt(robot, scene, narrowed, options, seed, rng);
+    if (plan && (!best || pathLength(*plan) < pathLength(best->plan)))
+      best = SeededPlan{std::move(*plan), seed};
+  }
+  return best;
+}
+
 }  // namespace
 
 void checkDemoGenOptions(const DemoGenOptions& options) {
@@ -58,6 +88,7 @@ void checkDemoGenOptions(const DemoGenOptions& options) {
     throw UsageError("demo-gen: placement jitter and yaw must be >= 0");
   if (!(options.budget_s > 0)) throw UsageError("demo-gen: the budget must be positive");
   if (options.attempts < 1) throw UsageError("demo-gen: attempts must be at least 1");
+  if (options.plans < 1) throw UsageError("demo-gen: plans must be at least 1");
   if (options.shortcut_attempts < 0)
     throw UsageError("demo-gen: shortcut attempts must be 0 (none) or more");
   if (!(options.region_margin >= 0 && options.region_margin < 0.5))
@@ -93,14 +124,14 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
     const std::uint64_t planner_seed = rng.next();
     robot::Scene placed =
         placedScene(scene, options.placement_jitter_m, rng, options.placement_yaw_deg, &robot);
-    const auto plan = planAttempt(robot, placed, narrowed, options, planner_seed, rng);
-    if (!plan) continue;
+    const auto best = shortestPlan(robot, placed, narrowed, options, planner_seed, rng);
+    if (!best) continue;
     GeneratedDemonstration made;
-    made.motion = humanLikeMotion(robot, narrowed, *plan, options.timing, rng);
+    made.motion = humanLikeMotion(robot, narrowed, best->plan, options.timing, rng);
     made.demo = recordDemonstration(robot, placed, made.motion, options.noise,
                                     demoName(options.name, index, options.count), rng);
     made.scene = std::move(placed);
-    made.planner_seed = planner_seed;
+    made.planner_seed = best->seed;
     made.attempts = attempt + 1;
     return made;
   }

@@ -293,7 +293,10 @@ std::vector<std::size_t> probabilityPeaks(const std::vector<double>& p,
       else if (times[j] - times[last] >= options.min_separation_seconds)
         break;
     }
-    peaks.push_back(strongestSample(p, times, i, last));
+    // A run from the first sample or to the last is the pause at the start or the end node.
+    const bool at_start = i == 1 && p[0] >= options.threshold;
+    const bool at_end = last + 2 == n && p[n - 1] >= options.threshold;
+    if (!at_start && !at_end) peaks.push_back(strongestSample(p, times, i, last));
     i = last + 1;
   }
   return peaks;

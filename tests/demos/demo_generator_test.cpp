@@ -213,7 +213,7 @@ TEST(DemoGeneratorTest, SlideDemonstrationKeepsTheStrategyAtEverySample) {
   const auto made = generateDemonstration(task.robot, task.scene, task.expanded, fewDemos(1, 3), 0);
   ASSERT_TRUE(made.has_value());
   EXPECT_EQ(made->demo.name, "demo_01");
-  EXPECT_EQ(made->motion.human_share, 1.0);
+  EXPECT_GT(made->motion.human_share, 0.0);  // human timing, blended towards the plan's or not
   expectValidDemonstration(task, *made);
   // 100 Hz, and at rest at every keyframe: the TCP of H2 is slower there than at any sample
   // half-way between two keyframes
@@ -227,6 +227,29 @@ TEST(DemoGeneratorTest, SlideDemonstrationKeepsTheStrategyAtEverySample) {
     EXPECT_LT(still, 1e-9) << keyframes[i];
     EXPECT_GT(tcpSpeed(task, made->motion, at((keyframes[i] + keyframes[i + 1]) / 2), h2), 0.01);
   }
+}
+
+/// The joint-space length of a motion's path.
+double jointPathLength(const HumanMotion& motion) {
+  double length = 0;
+  for (std::size_t k = 1; k < motion.configurations.size(); ++k)
+    length += (motion.configurations[k] - motion.configurations[k - 1]).norm();
+  return length;
+}
+
+TEST(DemoGeneratorTest, OfSeveralPlansTheShortestIsKept) {
+  // The first plan is the one a single plan would give; of three, none longer is kept (the
+  // re-timed motion samples the same path; its chords may differ by a hair).
+  const Task task = loadTask("pour_in.yaml", "kitchen_demo.yaml");
+  DemoGenOptions one = fewDemos(1, 4);
+  one.plans = 1;
+  DemoGenOptions three = one;
+  three.plans = 3;
+  const auto single = generateDemonstration(task.robot, task.scene, task.expanded, one, 0);
+  const auto best = generateDemonstration(task.robot, task.scene, task.expanded, three, 0);
+  ASSERT_TRUE(single.has_value() && best.has_value());
+  EXPECT_LE(jointPathLength(best->motion), jointPathLength(single->motion) * 1.001);
+  expectValidDemonstration(task, *best);
 }
 
 TEST(DemoGeneratorTest, PourInDemonstrationKeepsTheStrategyAtEverySample) {
@@ -341,6 +364,9 @@ TEST(DemoGeneratorTest, RefusesOptionsOutOfRange) {
   EXPECT_THROW(checkDemoGenOptions(options), UsageError);
   options = {};
   options.shortcut_attempts = -1;
+  EXPECT_THROW(checkDemoGenOptions(options), UsageError);
+  options = {};
+  options.plans = 0;
   EXPECT_THROW(checkDemoGenOptions(options), UsageError);
   EXPECT_NE(demoSeed(1, 0, 0), demoSeed(1, 1, 0));
   EXPECT_NE(demoSeed(1, 0, 0), demoSeed(1, 0, 1));

@@ -184,6 +184,18 @@ TEST(SegmenterTest, PlateausFartherApartThanTheSeparationAreTwoEvents) {
   EXPECT_THROW(probabilityPeaks(s.p, {0.0, 0.01}, KeyframeDetectionOptions{}), UsageError);
 }
 
+TEST(SegmenterTest, ThePausesAtTheStartAndTheEndAreNoEvents) {
+  // High from the first sample for 0.6 s, and for the last 0.5 s (dips shorter than the
+  // separation merged): those are the start and end nodes; the plateau between is an event.
+  ProbabilitySeries s = series({{0.6, 0.9}, {1.0, 0.1}, {0.3, 0.8}, {1.0, 0.1}, {0.5, 0.9}});
+  s.p[20] = 0.3;  // a short dip inside the first run
+  const auto peaks = probabilityPeaks(s.p, s.times, KeyframeDetectionOptions{});
+  ASSERT_EQ(peaks.size(), 1u);
+  EXPECT_NEAR(s.times[peaks[0]], 1.745, kDt);
+  const ProbabilitySeries rest = series({{1.0, 0.1}, {0.3, 0.8}, {1.0, 0.1}});
+  EXPECT_EQ(probabilityPeaks(rest.p, rest.times, KeyframeDetectionOptions{}).size(), 1u);
+}
+
 TEST(SegmenterTest, TrainingIsDeterministic) {
   const std::vector<Demonstration> demos = demonstrations(1, 3);
   const SegmenterModel a = trainSegmenter(demos);

@@ -41,6 +41,10 @@ struct DemoGenOptions {
   /// stays valid): RRT paths wander, a person's hand goes rather straight. 0 keeps the path.
   /// (On pour_in, 10x more attempts shorten the motion by about 10% at 6x the time.)
   int shortcut_attempts = 100;
+  /// Plans made per demonstration in its placed scene (seeds from demoSeed); the one with the
+  /// shortest joint-space path is kept: a person moves rather directly, while a plan whose goal
+  /// lands in another arm posture makes metres of detour. >= 1.
+  int plans = 3;
   /// The plan is made for withRegionMargin(strategy, region_margin): a person keeps a cup well
   /// upright, clear of the allowed angle, and likewise for radii (region_margin.h). In [0, 0.5); 0
   /// plans the strategy itself.

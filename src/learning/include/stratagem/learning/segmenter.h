@@ -83,8 +83,10 @@ std::vector<double> nodeProbabilities(const SegmenterModel& model, const Demonst
 /// stays high for a while there and noise gives that plateau several local maxima: every
 /// maximal run of samples at or above options.threshold is one event, runs less than
 /// options.min_separation_seconds apart are merged, and the event lies at the run's largest p
-/// (of equal ones, the one nearest the middle of them). Every local maximum below the
-/// threshold outside the runs is an event too (a weak keyframe).
+/// (of equal ones, the one nearest the middle of them). A run that begins at the first sample
+/// or ends at the last is no event: it is the pause at the start or the end, whose nodes are
+/// those samples. Every local maximum below the threshold outside the runs is an event too (a
+/// weak keyframe).
 std::vector<std::size_t> probabilityPeaks(const std::vector<double>& p,
                                           const std::vector<double>& times,
                                           const KeyframeDetectionOptions& options);
