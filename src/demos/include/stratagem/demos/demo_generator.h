@@ -81,9 +81,9 @@ std::uint64_t demoSeed(std::uint64_t seed, int index, int attempt);
 
 /// Demonstration `index` (0-based, named NAME_01 for index 0, two digits or as many as the
 /// count needs): per attempt (seeded by demoSeed) a placed scene (placedScene with the robot
-/// check), a plan by options.planner from the scene's start configuration within budget_s (of
-/// the strategy narrowed by options.region_margin),
-/// shortened by options.shortcut_attempts, re-timed (humanLikeMotion) and recorded
+/// check), options.plans plans by options.planner from the scene's start configuration, each
+/// within budget_s (of the strategy narrowed by options.region_margin) and shortened by
+/// options.shortcut_attempts, the shortest in joint space re-timed (humanLikeMotion) and recorded
 /// (recordDemonstration). nullopt when every attempt failed to plan. Deterministic for a seed
 /// when every plan is found well within its budget (a plan cut short by the clock may differ).
 /// Throws InputError for a constraint that does not resolve against robot and scene, UsageError
