@@ -51,10 +51,7 @@ std::optional<planning::Plan> planAttempt(const robot::RobotModel& robot, const 
 
 /// The joint-space length of a plan's path.
 double pathLength(const planning::Plan& plan) {
-  double length = 0;
-  for (std::size_t k = 1; k < plan.configurations.size(); ++k)
-    length += (plan.configurations[k] - plan.configurations[k - 1]).norm();
-  return length;
+  return cumulativeLength(plan.configurations).back();
 }
 
 /// A plan and the planner seed that made it.

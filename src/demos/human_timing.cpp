@@ -21,14 +21,6 @@ std::vector<Tick> eventTicks(const planning::Plan& plan) {
   return {ticks.begin(), ticks.end()};
 }
 
-/// Arc length of the joint-space path from tick 0 to each tick.
-std::vector<double> cumulativeLength(const std::vector<Eigen::VectorXd>& path) {
-  std::vector<double> length(path.size(), 0.0);
-  for (std::size_t k = 1; k < path.size(); ++k)
-    length[k] = length[k - 1] + (path[k] - path[k - 1]).norm();
-  return length;
-}
-
 /// The speed of the minimum-jerk profile, ds/du = 30 u^2 (1 - u)^2.
 double minimumJerkSpeed(double u) { return 30 * u * u * (1 - u) * (1 - u); }
 
@@ -155,6 +147,13 @@ HumanMotion planTimedMotion(const planning::Plan& plan, const std::vector<Tick>&
 }
 
 }  // namespace
+
+std::vector<double> cumulativeLength(const std::vector<Eigen::VectorXd>& path) {
+  std::vector<double> length(path.size(), 0.0);
+  for (std::size_t k = 1; k < path.size(); ++k)
+    length[k] = length[k - 1] + (path[k] - path[k - 1]).norm();
+  return length;
+}
 
 std::vector<double> sampleTimes(double end, double period) {
   std::vector<double> times;

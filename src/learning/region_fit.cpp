@@ -56,6 +56,11 @@ struct Fit {
   bool keepsInner(double hole, double whole) const {
     return whole > 0 && hole >= options.min_inner_fraction * whole;
   }
+  /// Whether the region in the frame's own axes, of volume `in_frame_axes`, is taken instead of
+  /// the optimised one (RegionFitOptions::axis_aligned_slack).
+  bool takesFrameAxes(double in_frame_axes, double optimum) const {
+    return in_frame_axes <= options.axis_aligned_slack * optimum;
+  }
   /// Rosenbrock from x0, every first step kFirstStep, restarted from where it converged (with
   /// fresh steps and directions) while that still improves the value; counts evaluations and
   /// stop reasons.
@@ -217,10 +222,9 @@ FittedRegion fitBox(Fit& fit, const Points& points, bool point_valued) {
       best = start * rotationOf(run.x);
     }
   }
-  if (aligned.volume > fit.options.axis_aligned_slack * best_volume) {
-    return orientedBox(fit, points, best, point_valued);
-  }
-  return fit.result(boxRegion(Pose(), aligned), aligned.volume);
+  if (fit.takesFrameAxes(aligned.volume, best_volume))
+    return fit.result(boxRegion(Pose(), aligned), aligned.volume);
+  return orientedBox(fit, points, best, point_valued);
 }
 
 // ---- sphere ----------------------------------------------------------------------------------
@@ -384,8 +388,8 @@ FittedRegion fitCylinder(Fit& fit, const Points& points, bool point_valued) {
   const Eigen::Matrix3d upright = Eigen::Matrix3d::Identity();
   const AxisFrame along_z{upright, point_valued ? AxisCentre(points, fit.options.seed)(upright)
                                                 : Eigen::Vector3d::Zero()};
-  if (cylinderIn(fit, points, along_z.rotation, along_z.origin).volume <=
-      fit.options.axis_aligned_slack * cylinderIn(fit, points, axis.rotation, axis.origin).volume)
+  if (fit.takesFrameAxes(cylinderIn(fit, points, along_z.rotation, along_z.origin).volume,
+                         cylinderIn(fit, points, axis.rotation, axis.origin).volume))
     axis = along_z;
   return cylinderAbout(fit, points, axis, point_valued);
 }
@@ -466,13 +470,13 @@ FittedRegion fitDirectionCone(Fit& fit, const Points& values) {
   const Points directions = directionsOf(values);
   const std::size_t ignored = values.size() - directions.size();
   if (directions.empty()) return fit.result(coneRegion(Pose(), {0, kPi}), 4 * kPi, ignored);
-  const bool hole_off_axis = fit.options.inner_off_axis;
   Eigen::Matrix3d best = Eigen::Matrix3d::Identity();
   double best_volume = kInfinity;
   for (const Eigen::Vector3d& axis : startingDirections(directions, fit.options.seed)) {
     const Eigen::Matrix3d start = frameAlong(axis);
     const auto volume = [&](const Eigen::VectorXd& x) {
-      return directionConeIn(fit, directions, tilted(start, x), true, hole_off_axis).volume;
+      return directionConeIn(fit, directions, tilted(start, x), true, fit.options.inner_off_axis)
+          .volume;
     };
     const RosenbrockResult run = fit.minimize(volume, Eigen::VectorXd::Zero(2));
     if (run.value < best_volume) {
@@ -480,10 +484,10 @@ FittedRegion fitDirectionCone(Fit& fit, const Points& values) {
       best = tilted(start, run.x);
     }
   }
-  const bool on_axis = directionConeIn(fit, directions, Eigen::Matrix3d::Identity(), true).volume <=
-                       fit.options.axis_aligned_slack * best_volume;
+  const bool on_axis = fit.takesFrameAxes(
+      directionConeIn(fit, directions, Eigen::Matrix3d::Identity(), true).volume, best_volume);
   if (on_axis) best = Eigen::Matrix3d::Identity();
-  const bool may_have_hole = on_axis || hole_off_axis;
+  const bool may_have_hole = on_axis || fit.options.inner_off_axis;
   if (directionConeIn(fit, directions, best, true, may_have_hole).flipped) best = reversed(best);
   const WrittenFrame frame = written(best, Eigen::Vector3d::Zero());
   const DirectionConeShape shape =

@@ -536,17 +536,26 @@ std::vector<std::string> groupsOf(const Demonstration& demo) {
   return groups;
 }
 
-/// The moving groups of a segment and the still ones (every other group); nullopt when the
-/// demonstrations have no group.
-std::optional<std::pair<std::vector<std::string>, std::vector<std::string>>> movingGroups(
-    const std::vector<Demonstration>& demos, const SampleRanges& ranges,
-    const LearningOptions& options) {
+/// The groups that move on a segment; nullopt when the demonstrations have no group.
+std::optional<std::vector<std::string>> movingGroups(const std::vector<Demonstration>& demos,
+                                                     const SampleRanges& ranges,
+                                                     const LearningOptions& options) {
+  const std::vector<std::string> groups = groupsOf(demos.front());
+  if (groups.empty()) return std::nullopt;
   std::vector<std::string> moving;
+  for (const std::string& group : groups)
+    if (movesInMost(demos, group, ranges, options)) moving.push_back(group);
+  return moving;
+}
+
+/// The groups an arc holds still: every group of the demonstrations not in its `moving`.
+std::vector<std::string> heldStill(const Demonstration& demo, const strategy::Arc& arc) {
   std::vector<std::string> still;
-  for (const std::string& group : groupsOf(demos.front()))
-    (movesInMost(demos, group, ranges, options) ? moving : still).push_back(group);
-  if (moving.empty() && still.empty()) return std::nullopt;
-  return std::make_pair(moving, still);
+  if (!arc.moving) return still;
+  for (const std::string& group : groupsOf(demo))
+    if (std::find(arc.moving->begin(), arc.moving->end(), group) == arc.moving->end())
+      still.push_back(group);
+  return still;
 }
 
 // ---- checks --------------------------------------------------------------------------------
@@ -629,16 +638,12 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
     learned.report.demos.push_back({demos[d].name, ids, keyframes[d]});
   }
   std::vector<strategy::Arc> arcs;
-  std::vector<std::vector<std::string>> still_on(count - 1);
   for (std::size_t k = 0; k + 1 < count; ++k) {
     strategy::Arc& arc = arcs.emplace_back();
     arc.from = ids[k];
     arc.to = ids[k + 1];
     arc.duration = durationOf(keyframes, k, options.duration_margin);
-    if (auto groups = movingGroups(smoothed, segmentRanges(demos, keyframes, k), options)) {
-      arc.moving = groups->first;
-      still_on[k] = groups->second;
-    }
+    arc.moving = movingGroups(smoothed, segmentRanges(demos, keyframes, k), options);
   }
   for (std::size_t k = 0; k < count; ++k) {
     strategy::Node node;
@@ -647,15 +652,16 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
       // What the arc into the node held still is where the previous node left it.
       ArcReport& report = learned.report.nodes.emplace_back(ArcReport{ids[k], ids[k], 0, 0, {}});
       const Span span{nodeRanges(demos, keyframes, k), nodeRanges(demos, keyframes, k - 1)};
-      node.constraints = learnConstraints(learner, span, still_on[k - 1], report);
+      node.constraints =
+          learnConstraints(learner, span, heldStill(demos.front(), arcs[k - 1]), report);
     }
     graph.nodes.push_back(std::move(node));
   }
   for (std::size_t k = 0; k + 1 < count; ++k) {
     strategy::Arc& arc = arcs[k];
     ArcReport& report = learned.report.arcs.emplace_back(ArcReport{arc.from, arc.to, 0, 0, {}});
-    arc.constraints =
-        learnConstraints(learner, {segmentRanges(demos, keyframes, k), {}}, still_on[k], report);
+    arc.constraints = learnConstraints(learner, {segmentRanges(demos, keyframes, k), {}},
+                                       heldStill(demos.front(), arc), report);
     graph.arcs.push_back(std::move(arc));
   }
   strategy::checkStructure(graph);

@@ -231,10 +231,7 @@ TEST(DemoGeneratorTest, SlideDemonstrationKeepsTheStrategyAtEverySample) {
 
 /// The joint-space length of a motion's path.
 double jointPathLength(const HumanMotion& motion) {
-  double length = 0;
-  for (std::size_t k = 1; k < motion.configurations.size(); ++k)
-    length += (motion.configurations[k] - motion.configurations[k - 1]).norm();
-  return length;
+  return cumulativeLength(motion.configurations).back();
 }
 
 TEST(DemoGeneratorTest, OfSeveralPlansTheShortestIsKept) {

@@ -33,6 +33,9 @@ struct TimingOptions {
   double min_segment_s = 0.6;
 };
 
+/// Arc length of a joint-space path from its first point to each point (0 first).
+std::vector<double> cumulativeLength(const std::vector<Eigen::VectorXd>& path);
+
 /// Sample times 0, period, 2 period, ... and `end` last (end >= 0, period > 0): a regular
 /// sample closer to the end than half a period is left out, so that no two times are equal
 /// or a hair apart (and written as one).
