@@ -40,6 +40,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # headers only: Boost.Math (Clopper–Pearson bounds)
 
 add_subdirectory(src/core)
 add_subdirectory(src/temporal)

@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev                           # strategy, robot and scene files
   nlohmann-json3-dev                        # JSON output
   libcli11-dev libfmt-dev libspdlog-dev     # command line, formatting, logging
+  libboost-dev                              # learn-eval: Clopper–Pearson bounds (Boost.Math)
   libgtest-dev libgmock-dev                 # tests
   libbenchmark-dev                          # micro-benchmarks
   libz3-dev                                 # a second oracle in the temporal tests

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "stratagem/demos/demo_generator.h"
+#include "stratagem/learning/alignment.h"
+#include "stratagem/learning/strategy_learning.h"
 #include "stratagem/planning/planning_problem.h"
 
 namespace CLI {
@@ -113,6 +116,15 @@ int runBench(const BenchCommandOptions& options);
 /// The planner's tuning options (tick, step, projection, seed, ...), shared by the commands that
 /// plan: declares them on `cmd`, writing into `parameters`.
 void addPlannerParameters(CLI::App* cmd, planning::PlannerParameters& parameters);
+
+/// The choices of alignment and learning shared by `learn` and `learn-eval` (the node-count
+/// rule, the refinement rounds, region growth): declares them on `cmd`.
+void addLearningChoices(CLI::App* cmd, learning::LearningOptions& learning,
+                        learning::AlignmentOptions& alignment);
+
+/// How demo-gen varies its scenes (jitter, yaw, task area, grasp yaw), shared by `demo-gen` and
+/// `learn-eval`: declares them on `cmd`.
+void addPlacementChoices(CLI::App* cmd, demos::DemoGenOptions& generator);
 
 /// A subcommand declared in its own file: the command and how to run it once it is parsed.
 struct RegisteredCommand {

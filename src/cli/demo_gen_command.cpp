@@ -78,13 +78,38 @@ int runDemoGen(DemoGenCommandOptions options) {
   return kExitOk;
 }
 
+}  // namespace
+
+void addPlacementChoices(CLI::App* cmd, demos::DemoGenOptions& generator) {
+  cmd->add_option("--jitter", generator.placement_jitter_m,
+                  "Most a fixed object moves in x and y, m")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--yaw", generator.placement_yaw_deg, "Most a fixed object turns about z, degrees")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--task-area", generator.task_area_m,
+                  "Half width of the square the strategy's own fixed objects are placed in, m")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--grasp-yaw", generator.grasp_yaw_deg,
+                  "Most a held object's grasp turns about the object's own z axis, degrees")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+}
+
+namespace {
+
 RegisteredCommand addDemoGen(CLI::App& app) {
   auto options = std::make_shared<DemoGenCommandOptions>();
   auto* cmd = app.add_subcommand(
       "demo-gen", "Generate synthetic human-like demonstrations of a strategy, with keyframes");
   cmd->footer(
       "Per demonstration: the scene's fixed objects (not the table they stand on) are moved by\n"
-      "up to --jitter in x and y and --yaw about the vertical; the strategy is planned there\n"
+      "up to --jitter in x and y and --yaw about the vertical, those the strategy's constraints\n"
+      "name (a cup to pour into, as object or frame) anywhere within --task-area; each held\n"
+      "object's grasp is turned about the object's own z axis within --grasp-yaw (a bottle\n"
+      "grasped at another turn); the strategy is planned there\n"
       "--plans times (--planner, seeds derived from --seed and the index; another placement\n"
       "when none plans), the shortest joint-space path kept, with its cones [0, a] (a <= 90°),\n"
       "rings [a, b], cylinders' and spheres' radii [0, r], nodes' boxes and cylinder heights,\n"
@@ -115,10 +140,7 @@ RegisteredCommand addDemoGen(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--name", options->name,
                   "File stem NAME of NAME_01... (default: the strategy's)");
-  cmd->add_option("--jitter", g.placement_jitter_m, "Most a fixed object moves in x and y, m")
-      ->capture_default_str();
-  cmd->add_option("--yaw", g.placement_yaw_deg, "Most a fixed object turns about z, degrees")
-      ->capture_default_str();
+  addPlacementChoices(cmd, g);
   cmd->add_option("--rate", g.timing.sample_rate_hz, "Samples per second")->capture_default_str();
   cmd->add_option("--pause-min", g.timing.pause_min_s, "Shortest pause at a node, s")
       ->capture_default_str();

@@ -139,10 +139,7 @@ RegisteredCommand addLearn(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--true-keyframes", options->true_keyframes,
                 "Use the demonstrations' true keyframes instead of the segmenter");
-  cmd->add_option("--refinements", options->alignment.max_refinements,
-                  "Rounds of the alignment's segment-descriptor refinement (0: evidence alone)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  addLearningChoices(cmd, options->learning, options->alignment);
   cmd->add_option("--robot", options->learning.robot, "Robot setup written as the default");
   cmd->add_option("--scene", options->learning.scene, "Scene written as the default");
   cmd->add_option("--name", options->learning.strategy_name, "Strategy name")
@@ -171,5 +168,38 @@ RegisteredCommand addLearn(CLI::App& app) {
 }  // namespace
 
 const CommandRegistration kLearn{30, addLearn};
+
+void addLearningChoices(CLI::App* cmd, learning::LearningOptions& learning,
+                        learning::AlignmentOptions& alignment) {
+  cmd->add_option_function<std::string>(
+         "--node-count",
+         [&alignment](const std::string& rule) {
+           alignment.node_count = rule == "evidence" ? learning::NodeCountRule::kEvidence
+                                                     : learning::NodeCountRule::kMajority;
+         },
+         "How the demonstrations agree on the node count: majority (the median of each one's "
+         "own) | evidence (the best summed evidence)")
+      ->check(CLI::IsMember({"majority", "evidence"}))
+      ->default_str("majority");
+  cmd->add_option("--phase-sigma", alignment.phase_sigma,
+                  "Sigma of the alignment's pull to the demonstrations' common node phases, a "
+                  "share of a demonstration's duration (0: evidence alone)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--refinements", alignment.max_refinements,
+                  "Rounds of the alignment's segment-descriptor refinement (0: evidence alone)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("!--no-growth", learning.grow,
+                "Keep regions as fitted (no leave-one-out growth by the demonstrations' spread)");
+  cmd->add_option("--prior-growth", learning.prior_growth,
+                  "Growth of regions learned from one demonstration (m, m/s, N, rad)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--prior-growth-deg", learning.prior_growth_deg,
+                  "... and of their cone angles, degrees")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+}
 
 }  // namespace stratagem::cli

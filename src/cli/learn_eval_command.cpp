@@ -2,10 +2,13 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "cli_output.h"
 #include "commands.h"
@@ -30,45 +33,90 @@ struct LearnEvalCommandOptions {
       std::filesystem::path(STRATAGEM_DATA_DIR) / "models" / "segmenter.json";
   std::optional<std::filesystem::path> json;
   demos::LearnEvalOptions eval;
+  std::vector<std::uint64_t> seeds;  ///< --seeds: one evaluation per seed (empty: --seed's)
+  bool seed_given = false;           ///< whether --seed was given
 };
 
 void showProgress(const demos::LearnEvalProgress& p) {
   const std::string who = p.train > 0 ? fmt::format(" (n = {})", p.train) : "";
-  const std::string text =
-      fmt::format("{}{} {}/{} {:.1f} s", p.stage, who, p.step + 1, p.steps, p.elapsed_s);
+  const std::string text = fmt::format("seed {}: {}{} {}/{} {:.1f} s", p.seed, p.stage, who,
+                                       p.step + 1, p.steps, p.elapsed_s);
   showProgressLine(text);
 }
 
 /// Bad option values are bad input (exit 2), not misuse.
 void checkOptions(const LearnEvalCommandOptions& options) {
-  checkAsInput([&] { demos::checkLearnEvalOptions(options.eval); }, "learn-eval options");
+  checkAsInput(
+      [&] {
+        demos::checkLearnEvalOptions(options.eval);
+        if (options.seed_given && !options.seeds.empty())
+          throw UsageError("learn-eval: give --seed or --seeds, not both");
+      },
+      "learn-eval options");
 }
 
 std::string share(int part, int whole) {
   return whole > 0 ? fmt::format("{}/{}", part, whole) : "-";
 }
 
-void printTable(const demos::LearnEvalResult& result, const std::string& name) {
-  std::cout << fmt::format("learn-eval {}: {} demonstrations generated in {:.1f} s, {} held out\n",
-                           name, result.generated, result.generation_s, result.held_out);
-  std::cout << fmt::format("{:>5} {:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "demos",
-                           "nodes", "F1", "timing_s", "IoU", "matched", "vol_ratio", "coverage",
-                           "plan_ok", "learn_s");
-  for (const demos::LearnEvalRow& row : result.rows) {
+/// "k/n (>=lower)": the share and the lower end of its 95% interval; "-" without trials.
+std::string boundedShare(int part, int whole, double lower) {
+  return whole > 0 ? fmt::format("{}/{} (>={:.2f})", part, whole, lower) : "-";
+}
+
+/// The table of `rows`, each preceded by its seed when `seeds` is given (one per row).
+void printRows(const std::vector<const demos::LearnEvalRow*>& rows,
+               const std::vector<std::uint64_t>& seeds = {}) {
+  const std::string seed_head = seeds.empty() ? "" : fmt::format("{:>6} ", "seed");
+  std::cout << seed_head
+            << fmt::format("{:>5} {:>7} {:>6} {:>9} {:>9} {:>6} {:>9} {:>9} {:>9} {:>15} {:>9}\n",
+                           "demos", "nodes", "F1", "timing_s", "IoU", "allow", "matched",
+                           "vol_ratio", "coverage", "plan_ok", "learn_s");
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const demos::LearnEvalRow& row = *rows[k];
+    if (!seeds.empty()) std::cout << fmt::format("{:>6} ", seeds[k]);
     std::cout << fmt::format(
-        "{:>5} {:>7} {:>6.3f} {:>9.3f} {:>9.3f} {:>9} {:>9.3g} {:>9.3f} {:>9} {:>9.2f}\n",
+        "{:>5} {:>7} {:>6.3f} {:>9.3f} {:>9.3f} {:>6.3f} {:>9} {:>9.3g} {:>9.3f} {:>15} "
+        "{:>9.2f}\n",
         row.train, fmt::format("{}/{}", row.nodes, row.true_nodes), row.keyframes.f1,
-        row.timing_error_s, row.mean_iou, share(row.matched, static_cast<int>(row.matches.size())),
-        row.volume_ratio, row.coverage, share(row.satisfied, row.scenes), row.learning_s);
+        row.timing_error_s, row.mean_iou, row.mean_allowance,
+        share(row.matched, static_cast<int>(row.matches.size())), row.volume_ratio, row.coverage,
+        boundedShare(row.satisfied, row.scenes, row.satisfied_lower95), row.learning_s);
   }
+}
+
+/// The heading, the table and each scene's outcome of one evaluation.
+void printTable(const demos::LearnEvalResult& result, const std::string& heading) {
+  std::cout << fmt::format("learn-eval {}: {} demonstrations generated in {:.1f} s, {} held out\n",
+                           heading, result.generated, result.generation_s, result.held_out);
+  std::vector<const demos::LearnEvalRow*> rows;
+  for (const demos::LearnEvalRow& row : result.rows) rows.push_back(&row);
+  printRows(rows);
   for (const demos::LearnEvalRow& row : result.rows) {
     for (std::size_t s = 0; s < row.plan_outcomes.size(); ++s)
       std::cout << fmt::format("n = {}, scene {}: {}\n", row.train, s + 1, row.plan_outcomes[s]);
   }
 }
 
+/// Each seed's table, then the worst row per training count over the seeds.
+void printSeedTables(const demos::LearnEvalSeedsResult& result, const std::string& name) {
+  for (const demos::LearnEvalSeedRun& run : result.runs) {
+    printTable(run.result, fmt::format("{}, seed {}", name, run.seed));
+    std::cout << "\n";
+  }
+  std::vector<const demos::LearnEvalRow*> rows;
+  std::vector<std::uint64_t> seeds;
+  for (const demos::LearnEvalWorstRow& worst : result.worst) {
+    rows.push_back(&worst.row);
+    seeds.push_back(worst.seed);
+  }
+  std::cout << fmt::format("learn-eval {}: worst over {} seeds (fewest plan_ok, then coverage)\n",
+                           name, result.runs.size());
+  printRows(rows, seeds);
+}
+
 Json matchJson(const demos::ConstraintMatch& match) {
-  Json json{{"where", match.where}, {"truth", match.truth}};
+  Json json{{"where", match.where}, {"truth", match.truth}, {"allowance", match.allowance}};
   if (match.learned.empty()) {
     json["learned"] = nullptr;
     return json;
@@ -101,6 +149,7 @@ Json rowJson(const demos::LearnEvalRow& row) {
                 {"true_constraints", row.matches.size()},
                 {"mean_iou", row.mean_iou},
                 {"volume_ratio", row.volume_ratio},
+                {"mean_allowance", row.mean_allowance},
                 {"constraints", matches}}},
               {"coverage",
                {{"share", row.coverage},
@@ -111,25 +160,45 @@ Json rowJson(const demos::LearnEvalRow& row) {
                {{"scenes", row.scenes},
                 {"planned", row.planned},
                 {"satisfied", row.satisfied},
+                {"planned_lower95", row.planned_lower95},
+                {"satisfied_lower95", row.satisfied_lower95},
                 {"note", row.plan_note},
                 {"outcomes", row.plan_outcomes}}},
               {"learning_s", row.learning_s}};
 }
 
-void writeJson(const demos::LearnEvalResult& result, const LearnEvalCommandOptions& options,
-               const std::string& name) {
+/// One evaluation as the top level of stratagem.learn-eval/1.
+Json resultJson(const demos::LearnEvalResult& result, std::uint64_t seed, const std::string& name) {
   Json rows = Json::array();
   for (const demos::LearnEvalRow& row : result.rows) rows.push_back(rowJson(row));
-  const Json json{{"format", "stratagem.learn-eval/1"},
-                  {"strategy", name},
-                  {"seed", options.eval.seed},
-                  {"generated", result.generated},
-                  {"held_out", result.held_out},
-                  {"generation_s", result.generation_s},
-                  {"rows", rows}};
-  std::ofstream out(*options.json);
+  return Json{{"format", "stratagem.learn-eval/1"},
+              {"strategy", name},
+              {"seed", seed},
+              {"generated", result.generated},
+              {"held_out", result.held_out},
+              {"generation_s", result.generation_s},
+              {"rows", rows}};
+}
+
+/// Every seed's evaluation (as resultJson) and the worst rows, each with its seed.
+Json seedsJson(const demos::LearnEvalSeedsResult& result, const std::string& name) {
+  Json seeds = Json::array();
+  for (const demos::LearnEvalSeedRun& run : result.runs)
+    seeds.push_back(resultJson(run.result, run.seed, name));
+  Json worst = Json::array();
+  for (const demos::LearnEvalWorstRow& row : result.worst) {
+    Json json{{"seed", row.seed}};
+    json.update(rowJson(row.row));
+    worst.push_back(json);
+  }
+  return Json{
+      {"format", "stratagem.learn-eval/1"}, {"strategy", name}, {"seeds", seeds}, {"worst", worst}};
+}
+
+void writeJson(const Json& json, const std::filesystem::path& path) {
+  std::ofstream out(path);
   out << json.dump(2) << "\n";
-  if (!out) throw InputError({options.json->string()}, "cannot write the JSON file");
+  if (!out) throw InputError({path.string()}, "cannot write the JSON file");
 }
 
 robot::Scene planSceneOf(const LearnEvalCommandOptions& options, const StrategyFiles& files) {
@@ -147,11 +216,22 @@ int runLearnEval(const LearnEvalCommandOptions& options) {
       loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
   const robot::Scene plan_scene = planSceneOf(options, files);
   const learning::SegmenterModel segmenter = learning::loadSegmenter(options.segmenter);
-  const demos::LearnEvalResult result = demos::evaluateLearning(
-      files.expanded, files.robot, files.scene, plan_scene, segmenter, options.eval, showProgress);
+  const std::string& name = files.loaded.name;
+  if (options.seeds.empty()) {
+    const demos::LearnEvalResult result =
+        demos::evaluateLearning(files.expanded, files.robot, files.scene, plan_scene, segmenter,
+                                options.eval, showProgress);
+    clearProgressLine();
+    printTable(result, name);
+    if (options.json) writeJson(resultJson(result, options.eval.seed, name), *options.json);
+    return kExitOk;
+  }
+  const demos::LearnEvalSeedsResult result =
+      demos::evaluateLearningSeeds(files.expanded, files.robot, files.scene, plan_scene, segmenter,
+                                   options.eval, options.seeds, showProgress);
   clearProgressLine();
-  printTable(result, files.loaded.name);
-  if (options.json) writeJson(result, options, files.loaded.name);
+  printSeedTables(result, name);
+  if (options.json) writeJson(seedsJson(result, name), *options.json);
   return kExitOk;
 }
 
@@ -161,20 +241,28 @@ RegisteredCommand addLearnEval(CLI::App& app) {
       "learn-eval", "Learn a known strategy from its generated demonstrations and score it");
   cmd->footer(
       "Generates max(--train) + --held-out demonstrations of TRUE_STRATEGY in --scene (as\n"
-      "demo-gen does), then for each training count n: aligns the first n with the segmenter\n"
+      "demo-gen does, with --jitter, --yaw, --task-area and --grasp-yaw; the new scenes are\n"
+      "placed with the last two as well), then for each training count n: aligns the first n with the segmenter\n"
       "(their keyframes withheld), learns a strategy, and scores it: keyframe F1 within\n"
       "--margin and the mean timing error of the matched node times; per true constraint the\n"
       "Monte Carlo IoU and volume ratio of the learned constraint of the same object and\n"
       "quantity on the same arc (node), arcs matched by order when the node counts agree\n"
       "(matched = true constraints with a learned match; when the node counts differ, true nodes\n"
-      "map in order to the learned nodes nearest in time); the share of the held-out\n"
-      "demonstrations' samples inside the learned constraints (coverage); the share of --scenes\n"
-      "placements of --plan-scene in which the learned strategy plans and the plan satisfies\n"
-      "the TRUE strategy (plan_ok, as `check`); the alignment and learning time.\n"
+      "map in order to the learned nodes nearest in time); per true constraint the share of its\n"
+      "region that ALL the learned constraints of its arc (node) allow, equivalent forms such as\n"
+      "axis cones for an orientation box included (allow: the mean, --allow-samples samples\n"
+      "each); the share of the held-out demonstrations' samples inside the learned constraints\n"
+      "(coverage); the share of --scenes placements of --plan-scene in which the learned\n"
+      "strategy plans and the plan satisfies the TRUE strategy (plan_ok, as `check`, with the\n"
+      "lower end of its exact 95% Clopper-Pearson interval); the alignment and learning time.\n"
+      "--seeds A,B,... repeats it all per seed and adds the worst row per training count (fewest\n"
+      "plan_ok, then lowest coverage); it excludes --seed.\n"
       "Exit 0 when evaluated, 2 on bad input.\n\n"
       "Example:\n"
       "  stratagem learn-eval data/strategies/pour_in.yaml --scene data/scenes/kitchen_demo.yaml "
-      "--plan-scene data/scenes/kitchen.yaml --train 1,3,10 --json eval.json");
+      "--plan-scene data/scenes/kitchen.yaml --train 1,3,5,10 --seeds 1,2,3 --json eval.json\n"
+      "  stratagem learn-eval data/strategies/pour_standing.yaml --scene "
+      "data/scenes/kitchen_standing_demo.yaml --grasp-yaw 180 --train 5 --seeds 7,8,9,10");
   cmd->add_option("TRUE_STRATEGY", options->strategy, "The true strategy YAML")->required();
   cmd->add_option("--robot", options->robot, "Robot setup YAML (default: the strategy's)");
   cmd->add_option("--scene", options->scene,
@@ -182,14 +270,19 @@ RegisteredCommand addLearnEval(CLI::App& app) {
   cmd->add_option("--plan-scene", options->plan_scene,
                   "Scene the new scenes are placed from (default: the strategy's)");
   auto& e = options->eval;
-  cmd->add_option("--train", e.train_counts, "Training counts, e.g. 1,3,10")
+  cmd->add_option("--train", e.train_counts, "Training counts, e.g. 1,3,5,10")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--held-out", e.held_out, "Demonstrations kept back for coverage")
       ->capture_default_str();
   cmd->add_option("--scenes", e.new_scenes, "New scenes to plan the learned strategy in")
       ->capture_default_str();
-  cmd->add_option("--seed", e.seed, "Random seed (demonstrations, scenes)")->capture_default_str();
+  CLI::Option* seed = cmd->add_option("--seed", e.seed, "Random seed (demonstrations, scenes)")
+                          ->capture_default_str();
+  cmd->add_option("--seeds", options->seeds,
+                  "Seeds to evaluate one after another, e.g. 1,2,3 (then the worst row per "
+                  "training count); not with --seed")
+      ->delimiter(',');
   cmd->add_option("--budget", e.budget_s, "Planning budget per new scene, seconds")
       ->capture_default_str();
   cmd->add_option("--demo-budget", e.generator.budget_s,
@@ -199,19 +292,23 @@ RegisteredCommand addLearnEval(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--iou-samples", e.overlap.samples, "Monte Carlo samples per IoU")
       ->capture_default_str();
+  cmd->add_option("--allow-samples", e.allowance_samples,
+                  "Monte Carlo samples per allowance (allow column)")
+      ->capture_default_str();
   cmd->add_option("--planner", e.planner, "Planner of the new scenes")->capture_default_str();
   cmd->add_option("--segmenter", options->segmenter, "Segmenter model JSON")->capture_default_str();
   cmd->add_flag("--true-keyframes", e.true_keyframes,
                 "Learn from the true keyframes (bypass the segmenter: constraint learning alone)");
-  cmd->add_option("--refinements", e.alignment.max_refinements,
-                  "Rounds of the alignment's segment-descriptor refinement (0: evidence alone)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  addLearningChoices(cmd, e.learning, e.alignment);
+  addPlacementChoices(cmd, e.generator);  // the demonstrations' (task area, grasp yaw: new scenes' too)
   cmd->add_option("--json", options->json, "Write stratagem.learn-eval/1 JSON here");
   addPlannerParameters(cmd, e.parameters);
   cmd->add_option("--package-path", options->package_paths,
                   "Folder where package://NAME/... resolves as FOLDER/NAME/... (repeatable)");
-  return {cmd, [options] { return runLearnEval(*options); }};
+  return {cmd, [options, seed] {
+            options->seed_given = seed->count() > 0;
+            return runLearnEval(*options);
+          }};
 }
 
 const CommandRegistration kLearnEval{40, addLearnEval};

@@ -83,6 +83,9 @@ void checkDemoGenOptions(const DemoGenOptions& options) {
   if (options.name.empty()) throw UsageError("demo-gen: the name must not be empty");
   if (!(options.placement_jitter_m >= 0) || !(options.placement_yaw_deg >= 0))
     throw UsageError("demo-gen: placement jitter and yaw must be >= 0");
+  if (!(options.task_area_m >= 0)) throw UsageError("demo-gen: the task area must be >= 0");
+  if (!(options.grasp_yaw_deg >= 0 && options.grasp_yaw_deg <= 180))
+    throw UsageError("demo-gen: the grasp yaw must lie in [0, 180] degrees");
   if (!(options.budget_s > 0)) throw UsageError("demo-gen: the budget must be positive");
   if (options.attempts < 1) throw UsageError("demo-gen: attempts must be at least 1");
   if (options.plans < 1) throw UsageError("demo-gen: plans must be at least 1");
@@ -111,6 +114,7 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
                                                             const DemoProgressCallback& progress) {
   checkDemoGenOptions(options);
   const strategy::StrategyGraph narrowed = withRegionMargin(expanded, options.region_margin);
+  const TaskArea area{taskObjects(expanded, scene), options.task_area_m};
   const auto began = std::chrono::steady_clock::now();
   for (int attempt = 0; attempt < options.attempts; ++attempt) {
     if (progress) {
@@ -119,8 +123,9 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
     }
     Rng rng(demoSeed(options.seed, index, attempt));
     const std::uint64_t planner_seed = rng.next();
-    robot::Scene placed =
-        placedScene(scene, options.placement_jitter_m, rng, options.placement_yaw_deg, &robot);
+    robot::Scene placed = placedScene(turnedGrasps(scene, options.grasp_yaw_deg, rng),
+                                      options.placement_jitter_m, rng, options.placement_yaw_deg,
+                                      &robot, area);
     const auto best = shortestPlan(robot, placed, narrowed, options, planner_seed, rng);
     if (!best) continue;
     GeneratedDemonstration made;

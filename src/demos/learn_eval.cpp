@@ -37,7 +37,7 @@ struct Context {
   Clock::time_point began;
 
   void report(const std::string& stage, int train, int step, int steps) const {
-    if (progress) progress({stage, train, step, steps, secondsSince(began)});
+    if (progress) progress({stage, train, step, steps, secondsSince(began), options.seed});
   }
 };
 
@@ -69,12 +69,21 @@ void scoreKeyframes(const std::vector<Demonstration>& train,
   row.timing_error_s = matched > 0 ? total_error / matched : 0.0;
 }
 
-/// The mean IoU and the geometric mean volume ratio of the matched constraints.
+/// Whether `a` is a worse row than `b`: fewer satisfied plans, or as many and lower coverage.
+bool isWorse(const LearnEvalRow& a, const LearnEvalRow& b) {
+  if (a.satisfied != b.satisfied) return a.satisfied < b.satisfied;
+  return a.coverage < b.coverage;
+}
+
+/// The mean IoU and the geometric mean volume ratio of the matched constraints, the mean
+/// allowance of all.
 void summarise(LearnEvalRow& row) {
   double iou = 0;
   double log_ratio = 0;
   int ratios = 0;
+  double allowance = 0;
   for (const ConstraintMatch& match : row.matches) {
+    allowance += match.allowance;
     if (match.learned.empty()) continue;
     ++row.matched;
     iou += match.overlap.iou;
@@ -85,6 +94,23 @@ void summarise(LearnEvalRow& row) {
   }
   row.mean_iou = row.matched > 0 ? iou / row.matched : 0.0;
   row.volume_ratio = ratios > 0 ? std::exp(log_ratio / ratios) : 0.0;
+  row.mean_allowance =
+      row.matches.empty() ? 0.0 : allowance / static_cast<double>(row.matches.size());
+}
+
+/// constraintAllowance of `truth` by every candidate over [from, to] of `demo`; 0 when they
+/// cannot be compared there (a frame the demonstration does not have).
+double allowanceOf(const strategy::DomainConstraint& truth,
+                   const std::vector<const strategy::DomainConstraint*>& candidates,
+                   const Demonstration& demo, double from, double to,
+                   const LearnEvalOptions& options) {
+  learning::OverlapOptions overlap = options.overlap;
+  overlap.samples = options.allowance_samples;
+  try {
+    return learning::constraintAllowance(truth, candidates, demo, from, to, overlap);
+  } catch (const InputError&) {
+    return 0.0;
+  }
 }
 
 /// The learned constraint among `candidates` with the object and quantity of `truth` that
@@ -107,6 +133,20 @@ ConstraintMatch bestMatch(const strategy::DomainConstraint& truth,
       match.overlap = overlap;
     }
   }
+  return match;
+}
+
+/// A true constraint's best match among `candidates` (frames resolved in the middle of
+/// `segment`, seconds of `demo`) and, when the nodes are mapped, its allowance by all of them
+/// over `segment`.
+ConstraintMatch scoreConstraint(const strategy::DomainConstraint& truth,
+                                const std::vector<const strategy::DomainConstraint*>& candidates,
+                                const Demonstration& demo, const Interval<double>& segment,
+                                bool mapped, const LearnEvalOptions& options, std::string where) {
+  ConstraintMatch match = bestMatch(truth, candidates, demo, (segment.lo + segment.hi) / 2,
+                                    options.overlap, std::move(where));
+  if (mapped)
+    match.allowance = allowanceOf(truth, candidates, demo, segment.lo, segment.hi, options);
   return match;
 }
 
@@ -164,9 +204,10 @@ std::vector<const strategy::DomainConstraint*> nodeConstraints(const strategy::N
 }
 
 /// Every true constraint matched to the learned one of its arc (the learned arcs between the
-/// mapped nodes) or node (the mapped node), frames resolved in `demo` at the true times.
+/// mapped nodes) or node (the mapped node), frames resolved in `demo` at the true times, and
+/// scored by the allowance of all of them (none without a node map).
 void matchConstraints(const strategy::StrategyGraph& truth, const strategy::StrategyGraph& learned,
-                      const Demonstration& demo, const learning::OverlapOptions& options,
+                      const Demonstration& demo, const LearnEvalOptions& options,
                       LearnEvalRow& row) {
   const std::vector<double>& times = *demo.keyframes;
   const bool mapped = !row.node_map.empty() && learned.arcs.size() + 1 == learned.nodes.size();
@@ -175,13 +216,12 @@ void matchConstraints(const strategy::StrategyGraph& truth, const strategy::Stra
     return times[std::min(indexOf(id), times.size() - 1)];
   };
   for (const strategy::Arc& arc : truth.arcs) {
-    const double middle = (timeOf(arc.from) + timeOf(arc.to)) / 2;
     const auto candidates = mapped ? arcConstraints(learned, row.node_map[indexOf(arc.from)],
                                                     row.node_map[indexOf(arc.to)])
                                    : std::vector<const strategy::DomainConstraint*>{};
     for (const strategy::DomainConstraint& c : arc.constraints)
-      row.matches.push_back(
-          bestMatch(c, candidates, demo, middle, options, "arc " + arc.from + " -> " + arc.to));
+      row.matches.push_back(scoreConstraint(c, candidates, demo, {timeOf(arc.from), timeOf(arc.to)},
+                                            mapped, options, "arc " + arc.from + " -> " + arc.to));
   }
   for (std::size_t i = 0; i < truth.nodes.size(); ++i) {
     const strategy::Node& node = truth.nodes[i];
@@ -189,8 +229,8 @@ void matchConstraints(const strategy::StrategyGraph& truth, const strategy::Stra
         mapped ? nodeConstraints(learned.nodes[static_cast<std::size_t>(row.node_map[i])])
                : std::vector<const strategy::DomainConstraint*>{};
     for (const strategy::DomainConstraint& c : node.constraints)
-      row.matches.push_back(
-          bestMatch(c, candidates, demo, timeOf(node.id), options, "node " + node.id));
+      row.matches.push_back(scoreConstraint(c, candidates, demo, {timeOf(node.id), timeOf(node.id)},
+                                            mapped, options, "node " + node.id));
   }
   summarise(row);
 }
@@ -289,6 +329,8 @@ void scorePlanning(const Context& context, const std::vector<robot::Scene>& scen
     row.plan_outcomes.push_back(
         fmt::format("{} by {:.3g} at t = {:.2f} s", violation, v.amount, v.time));
   }
+  row.planned_lower95 = learning::clopperPearsonLower(row.planned, row.scenes);
+  row.satisfied_lower95 = learning::clopperPearsonLower(row.satisfied, row.scenes);
 }
 
 LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration>& demos, int train,
@@ -317,19 +359,24 @@ LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration
   scoreKeyframes(truths, keyframes, context.options.keyframe_margin_s, row);
   row.node_map = nodeMap(context.truth.nodes.size(), row.learned.nodes.size(),
                          *truths.front().keyframes, keyframes.front());
-  matchConstraints(context.truth, row.learned, truths.front(), context.options.overlap, row);
+  matchConstraints(context.truth, row.learned, truths.front(), context.options, row);
   scoreCoverage(context, held_out, row);
   scorePlanning(context, scenes, row);
   return row;
 }
 
-std::vector<robot::Scene> newScenes(const robot::Scene& plan_scene, const robot::RobotModel& robot,
+/// The plan scene placed anew, as demo-gen places its scenes: the truth's own fixed objects
+/// within the generator's task area, the grasps turned within its grasp yaw.
+std::vector<robot::Scene> newScenes(const strategy::StrategyGraph& truth,
+                                    const robot::Scene& plan_scene, const robot::RobotModel& robot,
                                     const LearnEvalOptions& options) {
   Rng rng(demoSeed(options.seed, 0, 1000));
+  const TaskArea area{taskObjects(truth, plan_scene), options.generator.task_area_m};
   std::vector<robot::Scene> scenes;
   for (int s = 0; s < options.new_scenes; ++s)
-    scenes.push_back(
-        placedScene(plan_scene, options.scene_jitter_m, rng, options.scene_yaw_deg, &robot));
+    scenes.push_back(placedScene(turnedGrasps(plan_scene, options.generator.grasp_yaw_deg, rng),
+                                 options.scene_jitter_m, rng, options.scene_yaw_deg, &robot,
+                                 area));
   return scenes;
 }
 
@@ -347,6 +394,7 @@ void checkLearnEvalOptions(const LearnEvalOptions& options) {
   if (!(options.scene_jitter_m >= 0) || !(options.scene_yaw_deg >= 0))
     throw UsageError("learn-eval: scene_jitter_m and scene_yaw_deg must be >= 0");
   if (options.overlap.samples <= 0) throw UsageError("learn-eval: overlap samples must be > 0");
+  if (options.allowance_samples <= 0) throw UsageError("learn-eval: allowance samples must be > 0");
   DemoGenOptions generator = options.generator;
   generator.count = 1;
   checkDemoGenOptions(generator);
@@ -379,9 +427,31 @@ LearnEvalResult evaluateLearning(const strategy::StrategyGraph& truth,
         "train", std::to_string(most));
   result.held_out = std::min(options.held_out, result.generated - most);
   const std::vector<Demonstration> held_out(demos.end() - result.held_out, demos.end());
-  const std::vector<robot::Scene> scenes = newScenes(plan_scene, robot, options);
+  const std::vector<robot::Scene> scenes = newScenes(truth, plan_scene, robot, options);
   for (const int train : options.train_counts)
     result.rows.push_back(evaluateRow(context, demos, train, held_out, scenes));
+  return result;
+}
+
+LearnEvalSeedsResult evaluateLearningSeeds(
+    const strategy::StrategyGraph& truth, const robot::RobotModel& robot,
+    const robot::Scene& demo_scene, const robot::Scene& plan_scene,
+    const learning::SegmenterModel& segmenter, const LearnEvalOptions& options,
+    const std::vector<std::uint64_t>& seeds, const LearnEvalCallback& progress) {
+  if (seeds.empty()) throw UsageError("learn-eval: seeds must not be empty");
+  LearnEvalSeedsResult result;
+  for (const std::uint64_t seed : seeds) {
+    LearnEvalOptions run = options;
+    run.seed = seed;
+    result.runs.push_back(
+        {seed, evaluateLearning(truth, robot, demo_scene, plan_scene, segmenter, run, progress)});
+  }
+  for (std::size_t k = 0; k < options.train_counts.size(); ++k) {
+    const LearnEvalSeedRun* worst = &result.runs.front();
+    for (const LearnEvalSeedRun& run : result.runs)
+      if (isWorse(run.result.rows[k], worst->result.rows[k])) worst = &run;
+    result.worst.push_back({worst->seed, worst->result.rows[k]});
+  }
   return result;
 }
 

@@ -1,5 +1,6 @@
 #include "stratagem/demos/placement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -116,9 +117,9 @@ bool robotCollides(const robot::RobotModel& robot, const robot::Scene& scene) {
 }  // namespace
 
 robot::Scene placedScene(const robot::Scene& scene, double jitter_m, Rng& rng, double yaw_deg,
-                         const robot::RobotModel* robot) {
-  if (!(jitter_m >= 0) || !(yaw_deg >= 0))
-    throw UsageError("placedScene: jitter and yaw must be >= 0");
+                         const robot::RobotModel* robot, const TaskArea& area) {
+  if (!(jitter_m >= 0) || !(yaw_deg >= 0) || !(area.half_width_m >= 0))
+    throw UsageError("placedScene: jitter, yaw and the task area must be >= 0");
   const auto supports = supportsOf(scene);
   std::vector<bool> is_support(scene.objects.size(), false);
   for (const auto& s : supports)
@@ -128,9 +129,12 @@ robot::Scene placedScene(const robot::Scene& scene, double jitter_m, Rng& rng, d
   for (std::size_t i = 0; i < placed.objects.size(); ++i) {
     if (!isFixed(placed.objects[i]) || is_support[i]) continue;
     const Eigen::Isometry3d before = placed.objects[i].pose;
+    const bool task = std::find(area.objects.begin(), area.objects.end(),
+                                scene.objects[i].name) != area.objects.end();
+    const double reach = task ? area.half_width_m : jitter_m;
     bool kept = false;
     for (int draw = 0; draw < kDrawsPerObject && !kept; ++draw) {
-      placed.objects[i].pose = jittered(scene.objects[i].pose, jitter_m, yaw_rad, rng);
+      placed.objects[i].pose = jittered(scene.objects[i].pose, reach, yaw_rad, rng);
       kept = keepsClear(placed, scene, i, is_support) &&
              (!supports[i] || overSupport(placed.objects[i], placed.objects[*supports[i]])) &&
              (robot == nullptr || !robotCollides(*robot, placed));
@@ -138,6 +142,37 @@ robot::Scene placedScene(const robot::Scene& scene, double jitter_m, Rng& rng, d
     if (!kept) placed.objects[i].pose = before;
   }
   return placed;
+}
+
+robot::Scene turnedGrasps(const robot::Scene& scene, double yaw_deg, Rng& rng) {
+  if (!(yaw_deg >= 0 && yaw_deg <= 180))
+    throw UsageError("turnedGrasps: the grasp yaw must lie in [0, 180] degrees");
+  robot::Scene turned = scene;
+  if (yaw_deg == 0) return turned;
+  const double yaw_rad = yaw_deg * std::numbers::pi / 180.0;
+  for (robot::SceneObject& object : turned.objects) {
+    if (isFixed(object)) continue;
+    object.grasp =
+        object.grasp * Eigen::AngleAxisd(rng.uniform(-yaw_rad, yaw_rad), Eigen::Vector3d::UnitZ());
+  }
+  return turned;
+}
+
+std::vector<std::string> taskObjects(const strategy::StrategyGraph& strategy,
+                                     const robot::Scene& scene) {
+  std::vector<std::string> named;
+  const auto note = [&](const std::vector<strategy::DomainConstraint>& constraints) {
+    for (const strategy::DomainConstraint& c : constraints)
+      for (const std::string& name : {c.object, c.region.frame})
+        named.push_back(name.substr(0, name.find('.')));
+  };
+  for (const strategy::Node& node : strategy.nodes) note(node.constraints);
+  for (const strategy::Arc& arc : strategy.arcs) note(arc.constraints);
+  std::vector<std::string> objects;
+  for (const robot::SceneObject& object : scene.objects)
+    if (isFixed(object) && std::find(named.begin(), named.end(), object.name) != named.end())
+      objects.push_back(object.name);
+  return objects;
 }
 
 }  // namespace stratagem::demos

@@ -33,9 +33,11 @@ void checkOptions(const AlignmentOptions& options) {
   if (options.nodes && *options.nodes < 2)
     throw UsageError("alignDemonstrations: nodes must be >= 2");
   if (!(options.descriptor_sigma > 0) || options.max_refinements < 0 ||
+      !(options.phase_sigma >= 0) || !std::isfinite(options.phase_sigma) ||
       !(options.detection.min_separation_seconds >= 0))
     throw UsageError(
-        "alignDemonstrations: descriptor_sigma > 0, max_refinements >= 0 and a minimum "
+        "alignDemonstrations: descriptor_sigma > 0, phase_sigma >= 0, max_refinements >= 0 and a "
+        "minimum "
         "separation >= 0 are required");
 }
 
@@ -139,12 +141,28 @@ double agreement(const Candidates& c, std::size_t a, std::size_t b,
          (2 * sigma * sigma);
 }
 
+/// The consensus a placement is drawn to (both may be empty: evidence alone).
+struct Consensus {
+  std::vector<Eigen::VectorXd> descriptors;  ///< per segment (step 4)
+  double descriptor_sigma = 1.0;
+  std::vector<double> phases;  ///< per node, its time as a share of the demonstration's
+  double phase_sigma = 1.0;
+};
+
+/// The phase term of node i on candidate j: -(phase - consensus)^2 / (2 sigma^2).
+double phaseAgreement(const Candidates& c, std::size_t i, std::size_t j, const Consensus& to) {
+  if (to.phases.empty()) return 0.0;
+  const double span = c.times.back() - c.times.front();
+  const double phase = (c.times[j] - c.times.front()) / span;
+  const double off = phase - to.phases[i];
+  return -off * off / (2 * to.phase_sigma * to.phase_sigma);
+}
+
 /// The best placement of `nodes` nodes (first and last candidates fixed) by dynamic
-/// programming: summed inner evidence, plus each segment's agreement with its consensus row
-/// when `consensus` is not empty. Infeasible (score -inf, no nodes) when the candidates cannot
-/// hold them at the separation.
-Placement place(const Candidates& c, int nodes, const std::vector<Eigen::VectorXd>& consensus,
-                double separation, double sigma) {
+/// programming: summed inner evidence, plus each segment's agreement with the consensus
+/// descriptors and each inner node's with the consensus phases, where given. Infeasible (score
+/// -inf, no nodes) when the candidates cannot hold them at the separation.
+Placement place(const Candidates& c, int nodes, const Consensus& consensus, double separation) {
   const std::size_t m = c.times.size(), k = static_cast<std::size_t>(nodes);
   std::vector<std::vector<double>> best(k, std::vector<double>(m, kInfeasible));
   std::vector<std::vector<std::size_t>> from(k, std::vector<std::size_t>(m, 0));
@@ -156,8 +174,11 @@ Placement place(const Candidates& c, int nodes, const std::vector<Eigen::VectorX
       for (std::size_t q = 0; q < j && c.times[j] - c.times[q] >= separation; ++q) {
         if (best[i - 1][q] == kInfeasible) continue;
         const double segment =
-            consensus.empty() ? 0.0 : agreement(c, q, j, consensus[i - 1], sigma);
-        const double value = best[i - 1][q] + segment + c.evidence[j];
+            consensus.descriptors.empty()
+                ? 0.0
+                : agreement(c, q, j, consensus.descriptors[i - 1], consensus.descriptor_sigma);
+        const double phase = last ? 0.0 : phaseAgreement(c, i, j, consensus);
+        const double value = best[i - 1][q] + segment + phase + c.evidence[j];
         if (value > best[i][j]) {
           best[i][j] = value;
           from[i][j] = q;
@@ -181,22 +202,66 @@ Placement place(const Candidates& c, int nodes, const std::vector<Eigen::VectorX
                    "nodes", std::to_string(nodes));
 }
 
-/// The K with the best total evidence, from 2 up to two more than the most detections, and
-/// the total evidence of each K tried.
-int consensusNodes(const std::vector<Candidates>& all, const Alignment& alignment,
-                   const AlignmentOptions& options, std::vector<double>& evidence_by_nodes) {
+/// The total evidence of each K from 2 up to two more than the most detections (the sum over
+/// the demonstrations of their best placements), until some demonstration cannot hold K.
+std::vector<double> evidenceByNodes(const std::vector<Candidates>& all, const Alignment& alignment,
+                                    const AlignmentOptions& options) {
   std::size_t most = 0;
   for (const auto& d : alignment.detected) most = std::max(most, d.size());
-  int chosen = 2;
+  std::vector<double> evidence;
   for (int k = 2; k <= static_cast<int>(most) + 2; ++k) {
     double total = 0.0;
     for (const Candidates& c : all)
-      total += place(c, k, {}, options.detection.min_separation_seconds, 1.0).score;
+      total += place(c, k, {}, options.detection.min_separation_seconds).score;
     if (total == kInfeasible) break;
-    evidence_by_nodes.push_back(total);
-    if (total > evidence_by_nodes[static_cast<std::size_t>(chosen - 2)]) chosen = k;
+    evidence.push_back(total);
   }
-  return chosen;
+  return evidence;
+}
+
+/// The index of the best value (ties to the earlier).
+std::size_t bestIndex(const std::vector<double>& values) {
+  return static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+}
+
+/// One demonstration's own K: the best evidence of its placements alone, K from 2 up to
+/// `largest` (ties to the smaller K).
+int ownNodes(const Candidates& c, const AlignmentOptions& options, int largest) {
+  std::vector<double> scores;
+  for (int k = 2; k <= largest; ++k) {
+    const double score = place(c, k, {}, options.detection.min_separation_seconds).score;
+    if (score == kInfeasible) break;
+    scores.push_back(score);
+  }
+  return static_cast<int>(bestIndex(scores)) + 2;
+}
+
+/// The median of the demonstrations' own K (of the two middle ones with an even count, the one
+/// of better total evidence).
+int majorityNodes(const std::vector<int>& own, const std::vector<double>& evidence) {
+  std::vector<int> sorted = own;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t h = sorted.size() / 2;
+  int k = sorted[h];
+  if (sorted.size() % 2 == 0) {
+    const int other = sorted[h - 1];
+    if (evidence[static_cast<std::size_t>(other - 2)] >= evidence[static_cast<std::size_t>(k - 2)])
+      k = other;
+  }
+  return k;
+}
+
+/// K by the rule of the options (file comment, step 2); records what explains it.
+int consensusNodes(const std::vector<Candidates>& all, const AlignmentOptions& options,
+                   Alignment& alignment) {
+  alignment.evidence_by_nodes = evidenceByNodes(all, alignment, options);
+  if (alignment.evidence_by_nodes.empty()) return 2;
+  if (options.node_count == NodeCountRule::kEvidence)
+    return static_cast<int>(bestIndex(alignment.evidence_by_nodes)) + 2;
+  // Every demonstration can hold each K of evidence_by_nodes: no own K goes beyond them.
+  const int largest = static_cast<int>(alignment.evidence_by_nodes.size()) + 1;
+  for (const Candidates& c : all) alignment.own_nodes.push_back(ownNodes(c, options, largest));
+  return majorityNodes(alignment.own_nodes, alignment.evidence_by_nodes);
 }
 
 double median(std::vector<double> values) {
@@ -224,15 +289,28 @@ std::vector<Eigen::VectorXd> consensusDescriptors(const std::vector<Candidates>&
   return consensus;
 }
 
+/// Per node, the median over the demonstrations of its time as a share of theirs.
+std::vector<double> consensusPhases(const std::vector<Candidates>& all,
+                                    const std::vector<Placement>& placements) {
+  std::vector<double> phases;
+  std::vector<double> values(all.size());
+  for (std::size_t k = 0; k < placements.front().nodes.size(); ++k) {
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const std::vector<double>& t = all[i].times;
+      values[i] = (t[placements[i].nodes[k]] - t.front()) / (t.back() - t.front());
+    }
+    phases.push_back(median(values));
+  }
+  return phases;
+}
+
 /// Places every demonstration's nodes; throws when one cannot hold them.
 std::vector<Placement> placeAll(const std::vector<Candidates>& all,
                                 const std::vector<Demonstration>& demos, int nodes,
-                                const std::vector<Eigen::VectorXd>& consensus,
-                                const AlignmentOptions& options) {
+                                const Consensus& consensus, const AlignmentOptions& options) {
   std::vector<Placement> placements;
   for (std::size_t i = 0; i < all.size(); ++i) {
-    placements.push_back(place(all[i], nodes, consensus, options.detection.min_separation_seconds,
-                               options.descriptor_sigma));
+    placements.push_back(place(all[i], nodes, consensus, options.detection.min_separation_seconds));
     if (placements.back().nodes.empty())
       tooShort(demos[i], nodes, options.detection.min_separation_seconds);
   }
@@ -256,22 +334,46 @@ std::vector<std::string> descriptorNames(
   return names;
 }
 
-/// Steps 3 and 4 of the file comment: placement by evidence, then refined by the consensus of
-/// the segment descriptors; records the result in `alignment`.
+/// Rounds of the phase consensus at most (step 3).
+constexpr int kPhaseRounds = 5;
+
+/// Re-places the demonstrations, each drawn to the consensus that `next` makes of the current
+/// placements, until nothing changes or `rounds` are done; returns the rounds run.
+template <typename NextConsensus>
+int refine(const std::vector<Candidates>& all, const std::vector<Demonstration>& demos,
+           const AlignmentOptions& options, int nodes, int rounds,
+           std::vector<Placement>& placements, Consensus& consensus, const NextConsensus& next) {
+  int done = 0;
+  for (; done < rounds; ++done) {
+    next(placements, consensus);
+    std::vector<Placement> refined = placeAll(all, demos, nodes, consensus, options);
+    const bool settled = sameNodes(refined, placements);
+    placements = std::move(refined);
+    if (settled) return done + 1;
+  }
+  return done;
+}
+
+/// Steps 3 and 4 of the file comment: placement by evidence drawn to the consensus phases, then
+/// refined by the consensus of the segment descriptors; records the result in `alignment`.
 void placeAndRefine(const std::vector<Candidates>& all, const std::vector<Demonstration>& demos,
                     const AlignmentOptions& options, Alignment& alignment) {
   std::vector<Placement> placements = placeAll(all, demos, alignment.nodes, {}, options);
-  std::vector<Eigen::VectorXd> consensus;
-  const int rounds = demos.size() > 1 ? options.max_refinements : 0;
-  for (int round = 0; round < rounds; ++round) {
-    consensus = consensusDescriptors(all, placements);
-    std::vector<Placement> refined = placeAll(all, demos, alignment.nodes, consensus, options);
-    ++alignment.refinements;
-    const bool settled = sameNodes(refined, placements);
-    placements = std::move(refined);
-    if (settled) break;
-  }
-  for (const Eigen::VectorXd& c : consensus) alignment.consensus.emplace_back(c.begin(), c.end());
+  Consensus consensus;
+  consensus.descriptor_sigma = options.descriptor_sigma;
+  consensus.phase_sigma = options.phase_sigma;
+  const bool several = demos.size() > 1;
+  if (several && options.phase_sigma > 0)
+    refine(all, demos, options, alignment.nodes, kPhaseRounds, placements, consensus,
+           [&](const std::vector<Placement>& p, Consensus& c) { c.phases = consensusPhases(all, p); });
+  alignment.refinements =
+      refine(all, demos, options, alignment.nodes, several ? options.max_refinements : 0,
+             placements, consensus, [&](const std::vector<Placement>& p, Consensus& c) {
+               c.descriptors = consensusDescriptors(all, p);
+             });
+  alignment.phases = consensus.phases;
+  for (const Eigen::VectorXd& c : consensus.descriptors)
+    alignment.consensus.emplace_back(c.begin(), c.end());
   for (std::size_t i = 0; i < all.size(); ++i) {
     std::vector<double> times;
     for (const std::size_t j : placements[i].nodes) times.push_back(all[i].times[j]);
@@ -308,9 +410,7 @@ Alignment alignDemonstrations(const SegmenterModel& model, const std::vector<Dem
     alignment.nodes = static_cast<int>(alignment.detected.front().size());
     alignment.scores.push_back(0.0);
   } else {
-    alignment.nodes = options.nodes
-                          ? *options.nodes
-                          : consensusNodes(all, alignment, options, alignment.evidence_by_nodes);
+    alignment.nodes = options.nodes ? *options.nodes : consensusNodes(all, options, alignment);
     placeAndRefine(all, demos, options, alignment);
   }
   for (std::size_t i = 0; i < demos.size(); ++i) {

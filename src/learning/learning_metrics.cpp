@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/math/distributions/beta.hpp>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
 
+#include "region_spec_of.h"
 #include "stratagem/constraints/frame_change.h"
 #include "stratagem/constraints/region.h"
 #include "stratagem/constraints/region_spec.h"
@@ -19,39 +21,6 @@ namespace stratagem::learning {
 namespace {
 
 using strategy::RegionType;
-
-constraints::RegionShape shapeOf(RegionType type) {
-  switch (type) {
-    case RegionType::kBox:
-      return constraints::RegionShape::kBox;
-    case RegionType::kSphere:
-      return constraints::RegionShape::kSphere;
-    case RegionType::kCylinder:
-      return constraints::RegionShape::kCylinder;
-    case RegionType::kCone:
-      return constraints::RegionShape::kCone;
-  }
-  throw UsageError("unknown region type");
-}
-
-Eigen::VectorXd vectorOf(const std::vector<double>& values, double scale) {
-  return Eigen::Map<const Eigen::VectorXd>(values.data(),
-                                           static_cast<Eigen::Index>(values.size())) *
-         scale;
-}
-
-/// The constraints module's spec of a region as written (degrees to radians).
-constraints::RegionSpec specOf(const strategy::Region& region) {
-  constraints::RegionSpec spec;
-  spec.shape = shapeOf(region.type);
-  const double scale = region.box_in_degrees ? degToRad(1) : 1.0;
-  spec.min = vectorOf(region.min, scale);
-  spec.max = vectorOf(region.max, scale);
-  spec.radius = region.radius;
-  spec.z = region.z;
-  spec.half_angle = {degToRad(region.half_angle_deg.lo), degToRad(region.half_angle_deg.hi)};
-  return spec;
-}
 
 int dimensionOf(const strategy::Region& region, Quantity quantity) {
   return quantity == Quantity::kJoints ? static_cast<int>(region.min.size()) : 3;
@@ -68,7 +37,7 @@ struct PlacedRegion {
 
 PlacedRegion placed(const strategy::DomainConstraint& constraint, const Eigen::Isometry3d& frame) {
   PlacedRegion placed;
-  placed.spec = specOf(constraint.region);
+  placed.spec = regionSpecOf(constraint.region);
   placed.region = constraints::makeRegion(placed.spec, constraint.quantity,
                                           dimensionOf(constraint.region, constraint.quantity));
   placed.frame = frame;
@@ -212,6 +181,24 @@ bool holdsRotation(const PlacedRegion& region, const Eigen::Matrix3d& rotation) 
       constraints::orientationInRegion(region.frame, region.offset, rotation).value);
 }
 
+/// Whether a value drawn from `domain` lies in the region: region-frame values directly, the
+/// others after the frame change.
+bool holdsDrawn(const PlacedRegion& region, Quantity quantity, const SamplingDomain& domain,
+                const Eigen::VectorXd& value) {
+  return domain.direct ? region.region->contains(value)
+                       : holdsVector(region, quantity, value.head<3>());
+}
+
+/// Writes one value uniform in a box or sphere domain (sized as the domain's values).
+void draw(const SamplingDomain& domain, Rng& rng, Eigen::VectorXd& value) {
+  if (domain.kind == SamplingDomain::Kind::kSphere) {
+    value = unitNormal(rng);
+    return;
+  }
+  for (Eigen::Index i = 0; i < value.size(); ++i)
+    value[i] = rng.uniform(domain.lo[i], domain.hi[i]);
+}
+
 /// Counts the samples of the domain in `a`, in `b` and in both.
 struct Counts {
   int either = 0;
@@ -234,18 +221,8 @@ Counts countSamples(const PlacedRegion& a, const PlacedRegion& b, Quantity quant
       tally(holdsRotation(a, rotation), holdsRotation(b, rotation), counts);
       continue;
     }
-    if (domain.kind == SamplingDomain::Kind::kSphere) {
-      value = unitNormal(rng);
-    } else {
-      for (Eigen::Index i = 0; i < value.size(); ++i)
-        value[i] = rng.uniform(domain.lo[i], domain.hi[i]);
-    }
-    if (domain.direct) {
-      tally(a.region->contains(value), b.region->contains(value), counts);
-    } else {
-      const Eigen::Vector3d v = value.head<3>();
-      tally(holdsVector(a, quantity, v), holdsVector(b, quantity, v), counts);
-    }
+    draw(domain, rng, value);
+    tally(holdsDrawn(a, quantity, domain, value), holdsDrawn(b, quantity, domain, value), counts);
   }
   return counts;
 }
@@ -254,6 +231,12 @@ double volumeOf(const PlacedRegion& region, double extent) {
   if (region.region->isBounded()) return region.region->volume();
   return region.region->volume(
       constraints::SamplingBounds::cube(region.region->dimension(), extent));
+}
+
+void checkOverlapOptions(const OverlapOptions& options, const std::string& who) {
+  if (options.samples <= 0 || !(options.unbounded_extent > 0) ||
+      !std::isfinite(options.unbounded_extent))
+    throw UsageError(who + ": samples and unbounded_extent must be > 0");
 }
 
 void checkComparable(const strategy::DomainConstraint& learned,
@@ -266,9 +249,7 @@ void checkComparable(const strategy::DomainConstraint& learned,
   if (learned.quantity == Quantity::kJoints && learned.region.min.size() != truth.region.min.size())
     throw UsageError("regionOverlap: joint boxes of " + std::to_string(learned.region.min.size()) +
                      " and " + std::to_string(truth.region.min.size()) + " joints");
-  if (options.samples <= 0 || !(options.unbounded_extent > 0) ||
-      !std::isfinite(options.unbounded_extent))
-    throw UsageError("regionOverlap: samples and unbounded_extent must be > 0");
+  checkOverlapOptions(options, "regionOverlap");
 }
 
 RegionOverlap overlapOf(const PlacedRegion& learned, const PlacedRegion& truth, Quantity quantity,
@@ -327,6 +308,123 @@ SegmentCoverage coverSamples(const std::vector<strategy::DomainConstraint>& cons
 void add(const SegmentCoverage& segment, Coverage& coverage) {
   coverage.samples += segment.samples;
   coverage.inside += segment.inside;
+}
+
+/// Whether constraintAllowance moves a body to give the quantity its value.
+bool isMovable(Quantity quantity) {
+  return quantity == Quantity::kPosition || quantity == Quantity::kOrientation ||
+         quantity == Quantity::kAxisX || quantity == Quantity::kAxisY ||
+         quantity == Quantity::kAxisZ;
+}
+
+/// The column of the rotation an axis quantity measures.
+int axisColumn(Quantity quantity) {
+  return quantity == Quantity::kAxisX ? 0 : quantity == Quantity::kAxisY ? 1 : 2;
+}
+
+/// A learned constraint tested on each allowance sample, its region made once.
+struct SampledTest {
+  const strategy::DomainConstraint* constraint;
+  PlacedRegion region;  ///< its frame set per sample
+  bool object_moves;    ///< its object lies on the moved body
+  bool frame_moves;     ///< its frame lies on the moved body
+};
+
+/// The learned constraints of an allowance: those tested per sample and the others, which
+/// hold or not on the unmoved demonstration.
+struct SplitConstraints {
+  std::vector<SampledTest> sampled;
+  std::vector<strategy::DomainConstraint> unmoved;
+};
+
+SplitConstraints splitLearned(const strategy::DomainConstraint& truth,
+                              std::span<const strategy::DomainConstraint* const> learned,
+                              const Demonstration& demo) {
+  SplitConstraints split;
+  const bool movable = isMovable(truth.quantity);
+  const std::string body = movable ? rigidBodyOf(demo, truth.object) : std::string();
+  for (const strategy::DomainConstraint* c : learned) {
+    const bool same = c->object == truth.object && c->quantity == truth.quantity;
+    const bool object_moves = movable && rigidBodyOf(demo, c->object) == body;
+    const bool frame_moves = movable && rigidBodyOf(demo, c->region.frame) == body;
+    if (movable ? isMovable(c->quantity) && (object_moves || frame_moves) : same) {
+      split.sampled.push_back(
+          {c, placed(*c, Eigen::Isometry3d::Identity()), object_moves, frame_moves});
+    } else if (movable) {
+      split.unmoved.push_back(*c);
+    }
+  }
+  return split;
+}
+
+/// The world motion of the body that gives `truth`'s quantity of an entity at world pose
+/// `entity` the drawn value `x` (world point or direction; orientation: rpy in the region).
+Eigen::Isometry3d bodyMotion(const PlacedRegion& truth, Quantity quantity,
+                             const Eigen::Isometry3d& entity, const Eigen::VectorXd& x) {
+  const Eigen::Vector3d origin = entity.translation();
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  if (quantity == Quantity::kPosition) {
+    motion.translation() = x.head<3>() - origin;
+    return motion;
+  }
+  motion.linear() = quantity == Quantity::kOrientation
+                        ? Eigen::Matrix3d(truth.pose().linear() * rotationFromRpy(x.head<3>()) *
+                                          entity.linear().transpose())
+                        : Eigen::Quaterniond::FromTwoVectors(
+                              entity.linear().col(axisColumn(quantity)), x.head<3>())
+                              .toRotationMatrix();
+  motion.translation() = origin - motion.linear() * origin;  // turned about the origin
+  return motion;
+}
+
+/// Whether a position, orientation or axis constraint holds on an entity at world pose
+/// `entity`, the constraint's frame at world pose `frame`.
+bool holdsOnPose(PlacedRegion& region, Quantity quantity, const Eigen::Isometry3d& entity,
+                 const Eigen::Isometry3d& frame) {
+  region.frame = frame;
+  if (quantity == Quantity::kPosition) return holdsVector(region, quantity, entity.translation());
+  if (quantity == Quantity::kOrientation) return holdsRotation(region, entity.linear());
+  return holdsVector(region, quantity, entity.linear().col(axisColumn(quantity)));
+}
+
+/// Whether every sampled test holds at sample i with the body moved by `motion`.
+bool holdsMoved(std::vector<SampledTest>& tests, const Demonstration& demo, std::size_t i,
+                const Eigen::Isometry3d& motion) {
+  for (SampledTest& test : tests) {
+    const strategy::DomainConstraint& c = *test.constraint;
+    Eigen::Isometry3d entity = framePose(demo, c.object, i);
+    Eigen::Isometry3d frame = framePose(demo, c.region.frame, i);
+    if (test.object_moves) entity = motion * entity;
+    if (test.frame_moves) frame = motion * frame;
+    if (!holdsOnPose(test.region, c.quantity, entity, frame)) return false;
+  }
+  return true;
+}
+
+/// Whether every sampled test (of the truth's object and quantity) holds on the drawn value.
+bool holdsValue(std::vector<SampledTest>& tests, const Demonstration& demo, std::size_t i,
+                const SamplingDomain& domain, const Eigen::VectorXd& x) {
+  for (SampledTest& test : tests) {
+    test.region.frame = framePose(demo, test.constraint->region.frame, i);
+    if (!holdsDrawn(test.region, test.constraint->quantity, domain, x)) return false;
+  }
+  return true;
+}
+
+/// Draws a value of `domain` inside `region` by rejection; false when
+/// constraints::kMaxRejectionDraws draws in a row miss it.
+bool drawInside(const PlacedRegion& region, Quantity quantity, const SamplingDomain& domain,
+                Rng& rng, Eigen::VectorXd& value) {
+  for (int draws = 0; draws < constraints::kMaxRejectionDraws; ++draws) {
+    draw(domain, rng, value);
+    if (holdsDrawn(region, quantity, domain, value)) return true;
+  }
+  return false;
+}
+
+void checkTrials(int successes, int trials, double confidence) {
+  if (successes < 0 || successes > trials || !(confidence > 0 && confidence < 1))
+    throw UsageError("clopperPearson: need 0 <= successes <= trials and 0 < confidence < 1");
 }
 
 }  // namespace
@@ -407,6 +505,53 @@ RegionOverlap regionOverlap(const strategy::DomainConstraint& learned,
   return overlapOf(placed(learned, framePose(demo, learned.region.frame, sample)),
                    placed(truth, framePose(demo, truth.region.frame, sample)), truth.quantity,
                    options);
+}
+
+double constraintAllowance(const strategy::DomainConstraint& truth,
+                           std::span<const strategy::DomainConstraint* const> learned,
+                           const Demonstration& demo, double from_time, double to_time,
+                           const OverlapOptions& options) {
+  checkOverlapOptions(options, "constraintAllowance");
+  if (demo.times.empty()) throw UsageError("constraintAllowance: demonstration without samples");
+  if (!(from_time <= to_time)) throw UsageError("constraintAllowance: from_time > to_time");
+  const std::size_t first = nearestSample(demo, from_time);
+  const std::size_t last = nearestSample(demo, to_time);
+  SplitConstraints split = splitLearned(truth, learned, demo);
+  const std::vector<char> unmoved = holdAll(split.unmoved, demo, first, last);
+  PlacedRegion region = placed(truth, Eigen::Isometry3d::Identity());
+  Eigen::VectorXd x(region.region->dimension());
+  Rng rng(options.seed);
+  int drawn = 0;
+  int allowed = 0;
+  for (; drawn < options.samples; ++drawn) {
+    const std::size_t i = first + rng.index(last - first + 1);
+    region.frame = framePose(demo, truth.region.frame, i);
+    const SamplingDomain domain =
+        domainFor(region, region, truth.quantity, options.unbounded_extent);
+    if (!drawInside(region, truth.quantity, domain, rng, x)) break;
+    if (!unmoved[i - first]) continue;
+    const bool holds =
+        isMovable(truth.quantity)
+            ? holdsMoved(split.sampled, demo, i,
+                         bodyMotion(region, truth.quantity, framePose(demo, truth.object, i), x))
+            : holdsValue(split.sampled, demo, i, domain, x);
+    allowed += holds ? 1 : 0;
+  }
+  return drawn > 0 ? allowed / static_cast<double>(drawn) : 1.0;
+}
+
+double clopperPearsonLower(int successes, int trials, double confidence) {
+  checkTrials(successes, trials, confidence);
+  if (successes == 0) return 0.0;
+  const boost::math::beta_distribution<double> beta(successes, trials - successes + 1);
+  return boost::math::quantile(beta, (1 - confidence) / 2);
+}
+
+double clopperPearsonUpper(int successes, int trials, double confidence) {
+  checkTrials(successes, trials, confidence);
+  if (successes == trials) return 1.0;
+  const boost::math::beta_distribution<double> beta(successes + 1, trials - successes);
+  return boost::math::quantile(beta, (1 + confidence) / 2);
 }
 
 }  // namespace stratagem::learning

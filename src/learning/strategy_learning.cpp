@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <tuple>
@@ -11,6 +12,7 @@
 #include "stratagem/core/pose.h"
 #include "stratagem/learning/learning_metrics.h"
 #include "stratagem/learning/region_fit.h"
+#include "stratagem/learning/region_growth.h"
 #include "stratagem/learning/smoothing.h"
 
 namespace stratagem::learning {
@@ -39,6 +41,10 @@ struct Candidate {
   RegionType type = RegionType::kBox;
   std::string body;        ///< the rigid body carrying the object
   std::string frame_body;  ///< the rigid body carrying the frame ("world" for the world)
+  /// Whether the frame takes the object-frame preference (rank): a feature, or a moving body;
+  /// not the world, nor a fixed object without a feature named (an obstacle: it must win by
+  /// its region alone, and a new scene need not have it).
+  bool preferred_frame = false;
 };
 
 /// A fitted, informative candidate.
@@ -47,6 +53,8 @@ struct Scored {
   FittedRegion fit;
   double workspace_ratio = 0;
   double sweep_ratio = 0;
+  double distance = 0;  ///< positions: the values' mean distance from the frame's origin, m
+  double growth = 0;    ///< the largest bound's growth (units of the quantity, degrees for cones)
 };
 
 /// What every arc and node fit shares: the demonstrations, the candidates, the references.
@@ -88,20 +96,51 @@ std::string bodyOf(const Demonstration& demo, std::string_view entity,
   return isFixedObject(demo, entity, options) ? "world" : rigidBodyOf(demo, entity);
 }
 
-/// World, then one frame per moving rigid body (its object's first feature, else the object,
-/// else the hand TCP) in entity order; world last for the tie-breaking of the file comment.
+/// Whether a hand TCP holds a scene object (whose own values then say the same and transfer to
+/// other grasps).
+bool holdsAnObject(const Demonstration& demo, const std::string& entity) {
+  return std::any_of(demo.scene.objects.begin(), demo.scene.objects.end(),
+                     [&](const robot::SceneObject& o) { return o.held_by == entity; });
+}
+
+/// The rigid body of an entity as a reference frame: fixed objects are their own (a cup
+/// standing at a new place in each demonstration carries its own frame there).
+std::string frameBodyOf(const Demonstration& demo, const std::string& frame) {
+  return frame == "world" ? "world" : rigidBodyOf(demo, frame);
+}
+
+/// Whether `entity` turns like an earlier frame of the same body (its rotation relative to it
+/// is the identity within 1e-9): such frames give the same regions.
+bool turnsLike(const Demonstration& demo, const std::string& entity,
+               const std::vector<std::string>& frames) {
+  const Eigen::Matrix3d rotation = framePose(demo, entity, 0).linear();
+  return std::any_of(frames.begin(), frames.end(), [&](const std::string& frame) {
+    return frameBodyOf(demo, frame) == frameBodyOf(demo, entity) &&
+           (framePose(demo, frame, 0).linear().transpose() * rotation -
+            Eigen::Matrix3d::Identity())
+                   .norm() < 1e-9;
+  });
+}
+
+/// Every scene object and feature, moving or standing still, and every free hand TCP that moves
+/// (a hand that only waits turns a frame's axes anywhere and says nothing), as a reference
+/// frame: per rigid body its object's features (name order), then the object, each
+/// only when it is turned unlike the ones before (a feature offset only in position gives the
+/// same regions as its object); a TCP that holds an object is left to the object's frames.
+/// World last, for the tie-breaking of the file comment.
 std::vector<std::string> referenceFrames(const Demonstration& demo,
                                          const LearningOptions& options) {
   std::vector<std::string> frames;
-  std::vector<std::string> bodies;
+  const auto take = [&](const std::string& entity) {
+    if (!turnsLike(demo, entity, frames)) frames.push_back(entity);
+  };
+  for (const robot::SceneObject& object : demo.scene.objects) {
+    for (const auto& [feature, offset] : object.features) take(object.name + "." + feature);
+    take(object.name);
+  }
   for (const std::string& entity : poseEntities(demo)) {
-    const std::string body = bodyOf(demo, entity, options);
-    if (body == "world" || std::find(bodies.begin(), bodies.end(), body) != bodies.end()) continue;
-    const robot::SceneObject* object = demo.scene.findObject(entity);
-    const bool take = !object || object->features.empty();
-    if (!take && entity.find('.') == std::string::npos) continue;  // its first feature follows
-    bodies.push_back(body);
-    frames.push_back(entity);
+    const bool hand = !demo.scene.findObject(entity.substr(0, entity.find('.')));
+    if (hand && !holdsAnObject(demo, entity) && !staysPut(demo, entity, options)) take(entity);
   }
   frames.push_back("world");
   return frames;
@@ -149,19 +188,20 @@ bool fitsNodes(const Candidate& c) {
   return c.object.quantity != Quantity::kPosition || c.type != RegionType::kCone;
 }
 
-void addCandidates(std::vector<Candidate>& out, const CandidateObject& object,
-                   const std::string& frame, const std::string& body, const std::string& frame_body,
-                   const LearningOptions& options) {
-  for (const RegionType type : typesOf(object.quantity, options)) {
-    out.push_back({object, frame, type, body, frame_body});
-  }
+/// Whether `frame` takes the object-frame preference (Candidate::preferred_frame).
+bool isPreferredFrame(const Demonstration& demo, const std::string& frame,
+                      const LearningOptions& options) {
+  if (frame == "world") return false;
+  return frame.find('.') != std::string::npos || !isFixedObject(demo, frame, options);
 }
 
-/// Whether a hand TCP holds a scene object (whose own values then say the same and transfer to
-/// other grasps).
-bool holdsAnObject(const Demonstration& demo, const std::string& entity) {
-  return std::any_of(demo.scene.objects.begin(), demo.scene.objects.end(),
-                     [&](const robot::SceneObject& o) { return o.held_by == entity; });
+void addCandidates(std::vector<Candidate>& out, const CandidateObject& object,
+                   const std::string& frame, const std::string& body, const std::string& frame_body,
+                   const Demonstration& demo, const LearningOptions& options) {
+  const bool preferred = isPreferredFrame(demo, frame, options);
+  for (const RegionType type : typesOf(object.quantity, options)) {
+    out.push_back({object, frame, type, body, frame_body, preferred});
+  }
 }
 
 /// Every candidate of the file comment, frames outer (world last), then objects.
@@ -172,7 +212,7 @@ std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
   constexpr Quantity kPoseQuantities[] = {Quantity::kPosition, Quantity::kAxisZ, Quantity::kAxisX,
                                           Quantity::kAxisY, Quantity::kVelocity};
   for (const std::string& frame : referenceFrames(demo, options)) {
-    const std::string frame_body = frame == "world" ? "world" : bodyOf(demo, frame, options);
+    const std::string frame_body = frameBodyOf(demo, frame);
     for (const std::string& entity : poseEntities(demo)) {
       const std::string body = bodyOf(demo, entity, options);
       if (body == "world" || body == frame_body || holdsAnObject(demo, entity) ||
@@ -181,15 +221,15 @@ std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
       }
       for (const Quantity quantity : kPoseQuantities) {
         if (quantity == Quantity::kVelocity && !options.velocity) continue;
-        addCandidates(out, {entity, quantity}, frame, body, frame_body, options);
+        addCandidates(out, {entity, quantity}, frame, body, frame_body, demo, options);
       }
     }
     for (const auto& [sensor, readings] : demo.forces) {
-      addCandidates(out, {sensor, Quantity::kForce}, frame, sensor, frame_body, options);
+      addCandidates(out, {sensor, Quantity::kForce}, frame, sensor, frame_body, demo, options);
     }
   }
   for (const auto& [hand, values] : demo.joints) {
-    addCandidates(out, {hand, Quantity::kJoints}, "world", hand, "world", options);
+    addCandidates(out, {hand, Quantity::kJoints}, "world", hand, "world", demo, options);
   }
   return out;
 }
@@ -276,15 +316,27 @@ double recordedWorkspaceVolume(const std::vector<Demonstration>& demos, double m
   return (box.sizes().array() + 2 * margin).prod();
 }
 
+double meanNorm(const std::vector<Eigen::VectorXd>& values) {
+  double sum = 0;
+  for (const Eigen::VectorXd& v : values) sum += v.norm();
+  return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
+}
+
+/// V / W and V / V_all of `s`'s region.
+void scoreRatios(Learner& learner, Scored& s) {
+  const double reference = referenceVolume(learner, *s.candidate);
+  s.workspace_ratio = s.fit.volume / workspaceVolume(learner, *s.candidate);
+  s.sweep_ratio = reference > 0 ? s.fit.volume / reference : 1.0;
+}
+
 /// The candidate fitted to `values`, with its ratios.
 Scored fitted(Learner& learner, const Candidate& c, const std::vector<Eigen::VectorXd>& values,
               bool node) {
   Scored s{&c,
            fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
                      fitOptions(learner.options, c.object.quantity, node), learner.termination)};
-  const double reference = referenceVolume(learner, c);
-  s.workspace_ratio = s.fit.volume / workspaceVolume(learner, c);
-  s.sweep_ratio = reference > 0 ? s.fit.volume / reference : 1.0;
+  scoreRatios(learner, s);
+  if (c.object.quantity == Quantity::kPosition) s.distance = meanNorm(values);
   return s;
 }
 
@@ -325,17 +377,25 @@ bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) 
   return a.object.quantity == b.object.quantity;
 }
 
+/// An arm's reach, m: an object frame this far from a position is no better than the world.
+constexpr double kReach_m = 1.0;
+
 /// The order of kept candidates, smallest first: log(V / W), less log(1.1) for a direction in
 /// the world frame (gravity) and again for axis_z (a cylinder's axis: the one "upright" speaks
 /// of), less log(2) for anything else in an object frame (it transfers to other scenes: where
-/// the demonstrations cannot tell, as one demonstration cannot, the object frame wins) and again
-/// for the position of a feature (the point a task is about: a bottle's opening, not its
-/// centre). So one region in two frames of one rotation, or regions a hair of motion apart, go
-/// the preferred way.
+/// the demonstrations cannot tell, as one demonstration cannot, the object frame wins; only a
+/// preferred frame, Candidate::preferred_frame: a bare obstacle wins by its region alone) and
+/// again for the position of a feature (the point a task is about: a bottle's opening, not its
+/// centre). A position's object-frame preference fades with its distance d from the frame's
+/// origin, log(2) - log(1 + d / kReach_m) (never below 0), so that among frames that fit alike
+/// the nearest object wins (the cup poured into, not the table under it). So one region in two
+/// frames of one rotation, or regions a hair of motion apart, go the preferred way.
 double rank(const Scored& s) {
   const bool world = s.candidate->frame == "world";
-  const double preference =
-      isDirectionCone(*s.candidate) ? (world ? std::log(1.1) : 0.0) : (world ? 0.0 : std::log(2.0));
+  const double nearness = std::max(0.0, std::log(2.0) - std::log1p(s.distance / kReach_m));
+  const double preference = isDirectionCone(*s.candidate)
+                                ? (world ? std::log(1.1) : 0.0)
+                                : (s.candidate->preferred_frame ? nearness : 0.0);
   const double upright = s.candidate->object.quantity == Quantity::kAxisZ ? std::log(1.1) : 0.0;
   const bool feature_position = s.candidate->object.quantity == Quantity::kPosition &&
                                 s.candidate->object.object.find('.') != std::string::npos;
@@ -343,7 +403,34 @@ double rank(const Scored& s) {
          (feature_position ? std::log(2.0) : 0.0);
 }
 
-/// The informative ones, smallest V / W first, one per key, at most max_axes_per_body axes of
+/// The world direction of a cone's axis at the first sample.
+Eigen::Vector3d coneAxis(const Demonstration& demo, const Scored& s) {
+  const Eigen::Matrix3d frame = s.candidate->frame == "world"
+                                    ? Eigen::Matrix3d::Identity()
+                                    : Eigen::Matrix3d(framePose(demo, s.candidate->frame, 0).linear());
+  return frame * s.fit.region.offset.toIsometry().linear().col(2);
+}
+
+bool isAxisCone(const Scored& s) {
+  return axisIndex(s.candidate->object.quantity) && s.candidate->type == RegionType::kCone;
+}
+
+/// Whether `s` is a ring on one axis of a body about a direction about which an informative
+/// cap holds another of its axes (a bottle kept upright: its x and y axes then ring the
+/// vertical too). The cap is what a person names; the rings say it again in another form.
+bool ringOfAnUprightBody(const Demonstration& demo, const Scored& s,
+                         const std::vector<Scored>& informative) {
+  if (!isAxisCone(s) || s.fit.region.half_angle_deg.lo <= 0) return false;
+  const Eigen::Vector3d axis = coneAxis(demo, s);
+  return std::any_of(informative.begin(), informative.end(), [&](const Scored& cap) {
+    return isAxisCone(cap) && cap.candidate->body == s.candidate->body &&
+           cap.candidate->object.quantity != s.candidate->object.quantity &&
+           cap.fit.region.half_angle_deg.lo <= 0 &&
+           std::abs(coneAxis(demo, cap).dot(axis)) > kSameDirectionCos;
+  });
+}
+
+/// The informative ones, smallest V / W first, one per key, no ring of an upright body, at most max_axes_per_body axes of
 /// a body (two fix its rotation), at most `limit`.
 std::vector<Scored> keepInformative(const Demonstration& demo, std::vector<Scored> scored,
                                     int limit, int max_axes_per_body) {
@@ -352,6 +439,7 @@ std::vector<Scored> keepInformative(const Demonstration& demo, std::vector<Score
   std::vector<Scored> kept;
   for (Scored& s : scored) {
     if (static_cast<int>(kept.size()) >= limit) break;
+    if (ringOfAnUprightBody(demo, s, scored)) continue;
     const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const Scored& k) {
       return sameKey(demo, *k.candidate, *s.candidate);
     });
@@ -389,12 +477,90 @@ struct Span {
   std::optional<SampleRanges> previous;  ///< a node's: the previous node's samples
 };
 
+/// The values of `c` on demonstration d's range.
+std::vector<Eigen::VectorXd> demoValues(const Learner& learner, const Candidate& c,
+                                        const SampleRanges& ranges, std::size_t d) {
+  return constrainedValues(learner.demos[d], c.object, c.frame, ranges[d].first,
+                           ranges[d].second, learner.options.values);
+}
+
+/// The growth of the kept region `s`, bound by bound: leaveOneOutGrowth of region_growth.h in
+/// its frame over the demonstrations' values (at most kMaxScreenValues of each), holding
+/// LearningOptions::growth_share of each; one demonstration: the prior at every bound.
+std::vector<double> spreadGrowth(const Learner& learner, const Scored& s, const Span& span) {
+  const LearningOptions& o = learner.options;
+  const strategy::DomainConstraint constraint = constraintOf(s);
+  if (learner.demos.size() < 2)
+    return std::vector<double>(growingBounds(constraint),
+                               isDirectionCone(*s.candidate) ? o.prior_growth_deg : o.prior_growth);
+  std::vector<std::vector<Eigen::VectorXd>> values;
+  for (std::size_t d = 0; d < learner.demos.size(); ++d)
+    values.push_back(thinned(demoValues(learner, *s.candidate, span.ranges, d)));
+  return leaveOneOutGrowth(constraint, values, o.growth_share);
+}
+
+/// Halvings of a growth tried before a region is left as fitted.
+constexpr int kGrowthHalvings = 6;
+
+/// The kept region `s` grown bound by bound by the spread between the demonstrations
+/// (spreadGrowth), as far as it stays what kept it: informative, or a node's change. The
+/// growth is halved until it does; `s` itself when no growth does.
+Scored grown(Learner& learner, const Scored& s, const Span& span) {
+  if (!learner.options.grow || growingBounds(constraintOf(s)) == 0) return s;
+  std::vector<double> growth = spreadGrowth(learner, s, span);
+  const bool node = span.previous.has_value();
+  for (int halving = 0; halving < kGrowthHalvings; ++halving) {
+    Scored g = s;
+    g.fit.region = inflated(s.fit.region, s.candidate->object.quantity, growth);
+    g.fit.volume = regionVolume(constraintOf(g));
+    scoreRatios(learner, g);
+    g.growth = *std::max_element(growth.begin(), growth.end());
+    if (g.growth == 0) return s;
+    if (isInformative(learner, g) || (node && isChange(learner, g, *span.previous))) return g;
+    for (double& bound : growth) bound /= 2;
+  }
+  return s;
+}
+
+/// Why a fitted candidate was not kept by the criterion alone (empty when it passes it).
+std::string refusal(const Learner& learner, const Scored& s) {
+  const LearningOptions& o = learner.options;
+  if (!std::isfinite(s.fit.volume)) return "unbounded";
+  if (s.workspace_ratio > o.max_workspace_ratio)
+    return fmt::format("not informative: V/W {:.3g} > {:.3g}", s.workspace_ratio,
+                       o.max_workspace_ratio);
+  if (!isInformative(learner, s))
+    return fmt::format("not informative: V/V_all {:.3g} > {:.3g}", s.sweep_ratio,
+                       o.max_sweep_ratio);
+  return {};
+}
+
+/// The world-frame alternative of a kept constraint: the best-ranked world candidate of the
+/// same object and quantity, and why it was refused. Empty when `kept` is in the world.
+std::optional<WorldAlternative> worldAlternative(const Learner& learner, const Scored& kept,
+                                                 const std::vector<Scored>& fitted_all) {
+  if (kept.candidate->frame == "world") return std::nullopt;
+  const Scored* best = nullptr;
+  for (const Scored& s : fitted_all)
+    if (s.candidate->frame == "world" && s.candidate->object == kept.candidate->object &&
+        (!best || rank(s) < rank(*best)))
+      best = &s;
+  if (!best) return std::nullopt;
+  std::string why = refusal(learner, *best);
+  if (why.empty())
+    why = fmt::format("ranked below {}: V/W {:.3g} against {:.3g}", kept.candidate->frame,
+                      best->workspace_ratio, kept.workspace_ratio);
+  return WorldAlternative{strategy::toShortString(constraintOf(*best)), best->workspace_ratio,
+                          best->sweep_ratio, std::move(why)};
+}
+
 /// Learns the constraints of one arc or node; `still` bodies are left to `moving` (an arc's)
 /// or to the previous node (a node's: the arc into it held them still).
 std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner, const Span& span,
                                                          const std::vector<std::string>& still,
                                                          ArcReport& report) {
   const bool node = span.previous.has_value();
+  std::vector<Scored> fitted_all;
   std::vector<Scored> scored;
   for (const Candidate& c : learner.candidates) {
     if (node && !fitsNodes(c)) continue;
@@ -403,19 +569,23 @@ std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner, const
     Scored s = fitted(learner, c,
                       thinned(rangeValues(learner.demos, c, span.ranges, learner.options)), node);
     if (isInformative(learner, s) || (node && isChange(learner, s, *span.previous)))
-      scored.push_back(std::move(s));
+      scored.push_back(s);
+    fitted_all.push_back(std::move(s));
   }
   const int limit = node ? learner.options.max_per_node : learner.options.max_per_arc;
   std::vector<strategy::DomainConstraint> constraints;
   for (const Scored& kept : keepInformative(learner.demos.front(), std::move(scored), limit,
                                             learner.options.max_axes_per_body)) {
-    // Screened on a thinned sample; written as fitted to every value.
-    const Scored s =
+    // Screened on a thinned sample; written as fitted to every value, then grown.
+    const Scored s = grown(
+        learner,
         fitted(learner, *kept.candidate,
-               rangeValues(learner.demos, *kept.candidate, span.ranges, learner.options), node);
+               rangeValues(learner.demos, *kept.candidate, span.ranges, learner.options), node),
+        span);
     constraints.push_back(constraintOf(s));
     report.constraints.push_back({strategy::toShortString(constraints.back()), s.fit.volume,
-                                  s.workspace_ratio, s.sweep_ratio});
+                                  s.workspace_ratio, s.sweep_ratio, s.growth,
+                                  worldAlternative(learner, kept, fitted_all)});
   }
   report.kept = static_cast<int>(constraints.size());
   return constraints;
@@ -568,7 +738,10 @@ void checkOptions(const LearningOptions& o) {
                   o.max_per_node >= 0 && o.max_axes_per_body >= 0 && o.duration_margin >= 0 &&
                   o.still_distance >= 0 && o.still_angle_deg >= 0 &&
                   o.move_distance >= o.still_distance && o.move_angle_deg >= o.still_angle_deg &&
-                  o.smoothing_half_window_s >= 0 && std::isfinite(o.smoothing_half_window_s);
+                  o.smoothing_half_window_s >= 0 && std::isfinite(o.smoothing_half_window_s) &&
+                  o.prior_growth >= 0 && std::isfinite(o.prior_growth) &&
+                  o.prior_growth_deg >= 0 && o.prior_growth_deg <= 180 &&
+                  o.growth_share > 0 && o.growth_share <= 1;
   if (!ok) throw UsageError("learnStrategy: options out of range");
 }
 
@@ -674,10 +847,17 @@ namespace {
 nlohmann::json arcJson(const ArcReport& arc) {
   nlohmann::json constraints = nlohmann::json::array();
   for (const KeptConstraint& c : arc.constraints) {
-    constraints.push_back({{"constraint", c.summary},
-                           {"volume", c.volume},
-                           {"workspace_ratio", c.workspace_ratio},
-                           {"sweep_ratio", c.sweep_ratio}});
+    nlohmann::json entry = {{"constraint", c.summary},
+                            {"volume", c.volume},
+                            {"workspace_ratio", c.workspace_ratio},
+                            {"sweep_ratio", c.sweep_ratio},
+                            {"growth", c.growth}};
+    if (c.world_alternative)
+      entry["world_alternative"] = {{"constraint", c.world_alternative->summary},
+                                    {"workspace_ratio", c.world_alternative->workspace_ratio},
+                                    {"sweep_ratio", c.world_alternative->sweep_ratio},
+                                    {"refused", c.world_alternative->refused}};
+    constraints.push_back(std::move(entry));
   }
   return {{"from", arc.from},
           {"to", arc.to},
@@ -704,6 +884,7 @@ std::string learnReportJson(const LearnReport& report) {
     nodes.push_back(std::move(entry));
   }
   const nlohmann::json json = {{"format", "stratagem.learn-report/1"},
+                               {"frame_rule", kFrameRule},
                                {"demos", demos},
                                {"arcs", arcs},
                                {"nodes", nodes},

@@ -9,6 +9,11 @@
 
 #include "cli_test.h"
 #include "pour_demonstrations.h"
+#include "standing_pour_demonstrations.h"
+#include "stratagem/learning/constrained_values.h"
+#include "stratagem/learning/learning_metrics.h"
+#include "stratagem/learning/smoothing.h"
+#include "stratagem/learning/strategy_learning.h"
 #include "stratagem/learning/demonstration.h"
 #include "stratagem/strategy/strategy_io.h"
 
@@ -117,6 +122,79 @@ TEST(LearnCliTest, TheShippedSegmenterFindsTheNodesOfDemonstrationsMadeElsewhere
   EXPECT_TRUE(has(0, "Cup", "world"));  // upright
   EXPECT_TRUE(has(2, "Bottle.opening", "Cup.opening"));
   EXPECT_TRUE(has(3, "Bottle.opening", "Cup.opening"));
+}
+
+/// The share of the samples of arc `arc` (by the true keyframes) of `demos`, smoothed as
+/// learning smooths its own, on which `c` holds.
+double heldShare(const strategy::DomainConstraint& c, const std::vector<learning::Demonstration>& demos,
+                 std::size_t arc) {
+  int inside = 0, samples = 0;
+  for (const learning::Demonstration& raw : demos) {
+    const learning::Demonstration demo = learning::smoothedDemonstration(
+        raw, learning::LearningOptions{}.smoothing_half_window_s);
+    const auto at = [&](double t) {
+      return static_cast<std::size_t>(
+          std::lower_bound(demo.times.begin(), demo.times.end(), t - 1e-9) - demo.times.begin());
+    };
+    const std::vector<double>& keys = *demo.keyframes;
+    const auto values = learning::constrainedValues(demo, {c.object, c.quantity}, c.region.frame,
+                                                    at(keys[arc]), at(keys[arc + 1]));
+    const std::vector<char> holds = learning::holdsOn(c, values);
+    inside += static_cast<int>(std::count(holds.begin(), holds.end(), char{1}));
+    samples += static_cast<int>(holds.size());
+  }
+  return samples > 0 ? static_cast<double>(inside) / samples : 0.0;
+}
+
+TEST(LearnCliTest, AStandingCupMovedBetweenDemonstrationsGivesItsOwnFrame) {
+  // The cup stands still on the table in each demonstration (no pose channels, not held), 30 cm
+  // apart across them; the bottle is grasped at another turn about its axis each time; keyframes
+  // withheld (the shipped segmenter). The opening's relation to the cup is learned in the cup's
+  // frame, holds on fresh demonstrations with the cup at other places, and the report says why
+  // the world-frame alternative lost. The bottle's orientation is one axis: upright.
+  TempDir dir;
+  std::string args;
+  for (learning::Demonstration demo : standingPourDemos(5)) {
+    demo.keyframes.reset();
+    args += " '" + learning::writeDemonstration(dir.path(), demo).string() + "'";
+  }
+  const auto strategy = dir.path() / "standing.yaml";
+  const auto report = dir.path() / "standing.json";
+  const RunResult run = runStratagem("learn" + args + " -o '" + strategy.string() + "' --report '" +
+                                     report.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const strategy::StrategyGraph learned = strategy::loadStrategy(strategy);
+  ASSERT_EQ(learned.arcs.size(), 4u) << readText(strategy);
+  const std::vector<learning::Demonstration> fresh = standingPourDemos(5, 1);
+  const nlohmann::json json = nlohmann::json::parse(readText(report));
+  EXPECT_NE(json["frame_rule"].get<std::string>().find("object"), std::string::npos);
+  for (const std::size_t arc : {1u, 2u}) {
+    const auto& constraints = learned.arcs[arc].constraints;
+    const auto opening = std::find_if(constraints.begin(), constraints.end(), [](const auto& c) {
+      return c.object == "Bottle.opening" && c.quantity == Quantity::kPosition;
+    });
+    ASSERT_NE(opening, constraints.end()) << readText(strategy);
+    EXPECT_EQ(opening->region.frame, "Cup.opening") << arc;
+    EXPECT_GE(heldShare(*opening, fresh, arc), 0.95) << arc;
+    bool explained = false;
+    for (const auto& kept : json["arcs"][arc]["constraints"]) {
+      const std::string summary = kept["constraint"];
+      if (summary.rfind("Bottle.opening position", 0) != 0) continue;
+      ASSERT_TRUE(kept.contains("world_alternative")) << kept.dump();
+      const std::string why = kept["world_alternative"]["refused"];
+      explained = why.find("V/W") != std::string::npos || why.find("V/V_all") != std::string::npos;
+    }
+    EXPECT_TRUE(explained) << json["arcs"][arc].dump(2);
+  }
+  bool upright = false;
+  for (const auto& arc : learned.arcs)
+    for (const auto& c : arc.constraints) {
+      EXPECT_FALSE(c.object == "Bottle" &&
+                   (c.quantity == Quantity::kAxisX || c.quantity == Quantity::kAxisY))
+          << strategy::toShortString(c);
+      upright |= c.object == "Bottle" && c.quantity == Quantity::kAxisZ && c.region.frame == "world";
+    }
+  EXPECT_TRUE(upright) << readText(strategy);
 }
 
 TEST(LearnCliTest, RefusesDemonstrationsWithoutKeyframesForTrueKeyframes) {

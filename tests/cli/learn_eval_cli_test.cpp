@@ -2,6 +2,8 @@
 // the test on demonstrations `demo-gen` makes, the table and the JSON, exit codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -82,6 +84,52 @@ TEST(LearnEvalCliTest, TrueKeyframesBypassTheSegmenter) {
   EXPECT_GT(row["coverage"]["samples"].get<int>(), 100);
 }
 
+TEST(LearnEvalCliTest, SeedsGiveOneEvaluationEachAndTheWorstRow) {
+  const TempDir dir;
+  const std::filesystem::path json = dir.path() / "eval.json";
+  const RunResult run = runStratagem("learn-eval '" + kSequential +
+                                     "' --train 1 --held-out 0 --scenes 1 --budget 5 --seeds 3,4 "
+                                     "--iou-samples 2000 --allow-samples 500 --true-keyframes "
+                                     "--json '" +
+                                     json.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("learn-eval sequential, seed 4:"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("worst over 2 seeds"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("allow"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("seed 3: learning (n = 1)"), std::string::npos) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(readFile(json));
+  EXPECT_EQ(result["format"], "stratagem.learn-eval/1");
+  ASSERT_EQ(result["seeds"].size(), 2u);
+  ASSERT_EQ(result["worst"].size(), 1u);
+  int fewest = 1;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const nlohmann::json& seed = result["seeds"][k];
+    EXPECT_EQ(seed["seed"], 3 + k);
+    ASSERT_EQ(seed["rows"].size(), 1u);
+    const nlohmann::json& row = seed["rows"][0];
+    // One success in one scene: the exact 95% interval starts at 0.025; none: at 0.
+    const int satisfied = row["planning"]["satisfied"];
+    EXPECT_NEAR(row["planning"]["satisfied_lower95"].get<double>(), satisfied == 1 ? 0.025 : 0.0,
+                1e-9);
+    EXPECT_TRUE(row["planning"].contains("planned_lower95"));
+    fewest = std::min(fewest, satisfied);
+    // The true keyframes map every node, so every true constraint gets an allowance.
+    double sum = 0;
+    for (const nlohmann::json& match : row["regions"]["constraints"]) {
+      const double allowance = match["allowance"];
+      EXPECT_GE(allowance, 0.0);
+      EXPECT_LE(allowance, 1.0);
+      sum += allowance;
+    }
+    EXPECT_NEAR(row["regions"]["mean_allowance"].get<double>(), sum / 4, 1e-9);
+  }
+  const nlohmann::json& worst = result["worst"][0];
+  EXPECT_EQ(worst["train"], 1);
+  EXPECT_EQ(worst["planning"]["satisfied"], fewest);
+  const std::uint64_t seed = worst["seed"];
+  EXPECT_TRUE(seed == 3 || seed == 4) << seed;
+}
+
 TEST(LearnEvalCliTest, BadInputExitsTwo) {
   const TempDir dir;
   const RunResult zero = runStratagem("learn-eval '" + kSequential + "' --train 0,1");
@@ -95,6 +143,11 @@ TEST(LearnEvalCliTest, BadInputExitsTwo) {
   EXPECT_NE(model.err.find("none.json"), std::string::npos) << model.err;
   const RunResult scenes = runStratagem("learn-eval '" + kSequential + "' --scenes -1");
   EXPECT_EQ(scenes.exit_code, 2) << scenes.err;
+  const RunResult both = runStratagem("learn-eval '" + kSequential + "' --seed 1 --seeds 2,3");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("--seed or --seeds"), std::string::npos) << both.err;
+  const RunResult allow = runStratagem("learn-eval '" + kSequential + "' --allow-samples 0");
+  EXPECT_EQ(allow.exit_code, 2) << allow.err;
 }
 
 }  // namespace

@@ -160,6 +160,77 @@ TEST(PlacedSceneTest, MovesTheObjectsOnTheTableWithinTheJitter) {
   EXPECT_THROW(placedScene(task.scene, -0.01, zero), UsageError);
 }
 
+TEST(PlacedSceneTest, TheStrategysOwnObjectsAreOfTheTaskArea) {
+  const Task pour = loadTask("pour_standing.yaml", "kitchen_standing_demo.yaml");
+  EXPECT_EQ(taskObjects(pour.expanded, pour.scene), std::vector<std::string>{"Cup"});
+  const Task grasp = loadTask("force_grasp.yaml", "table_grasp.yaml", "arm6_ft_hand.yaml");
+  // The table is named too (the fingertips above its top), but it is a support: it stays.
+  EXPECT_EQ(taskObjects(grasp.expanded, grasp.scene), (std::vector<std::string>{"Table", "Block"}));
+  // pour_in names only held objects.
+  const Task held = loadTask("pour_in.yaml", "kitchen_demo.yaml");
+  EXPECT_TRUE(taskObjects(held.expanded, held.scene).empty());
+}
+
+TEST(PlacedSceneTest, PlacesTheTaskObjectsAnywhereInTheirArea) {
+  const Task task = loadTask("pour_standing.yaml", "kitchen_standing_demo.yaml");
+  const TaskArea area{{"Cup"}, 0.15};
+  const Eigen::Vector3d home = task.scene.findObject("Cup")->pose.translation();
+  double farthest = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    Rng rng(seed);
+    const robot::Scene placed = placedScene(task.scene, 0.02, rng, 10, &task.robot, area);
+    const Eigen::Vector3d shift = placed.findObject("Cup")->pose.translation() - home;
+    EXPECT_LE(shift.head<2>().cwiseAbs().maxCoeff(), 0.15 + 1e-12) << seed;
+    EXPECT_EQ(shift.z(), 0) << seed;
+    farthest = std::max(farthest, shift.head<2>().cwiseAbs().maxCoeff());
+    const Eigen::Vector3d vase =
+        placed.findObject("Vase")->pose.translation() - task.scene.findObject("Vase")->pose.translation();
+    EXPECT_LE(vase.head<2>().cwiseAbs().maxCoeff(), 0.02 + 1e-12) << seed;  // the jitter
+  }
+  EXPECT_GT(farthest, 0.05);  // beyond the jitter
+  Rng rng(1);
+  EXPECT_THROW(placedScene(task.scene, 0.02, rng, 10, nullptr, TaskArea{{"Cup"}, -0.1}),
+               UsageError);
+}
+
+TEST(PlacedSceneTest, TurnsHeldObjectsAboutTheirOwnAxis) {
+  const Task task = loadTask("pour_standing.yaml", "kitchen_standing_demo.yaml");
+  Rng rng(3);
+  const robot::Scene turned = turnedGrasps(task.scene, 180, rng);
+  const auto& before = *task.scene.findObject("Bottle");
+  const auto& after = *turned.findObject("Bottle");
+  // The object's axis and its opening (on the axis) stay where they were in the hand.
+  EXPECT_TRUE(after.grasp.linear().col(2).isApprox(before.grasp.linear().col(2), 1e-12));
+  EXPECT_TRUE(after.grasp.translation().isApprox(before.grasp.translation(), 1e-12));
+  EXPECT_FALSE(after.grasp.linear().col(0).isApprox(before.grasp.linear().col(0), 1e-3));
+  // Fixed objects keep their pose; no turn draws nothing.
+  EXPECT_TRUE(turned.findObject("Cup")->pose.isApprox(task.scene.findObject("Cup")->pose, 0));
+  Rng none(3);
+  EXPECT_TRUE(turnedGrasps(task.scene, 0, none).findObject("Bottle")->grasp.isApprox(before.grasp, 0));
+  EXPECT_THROW(turnedGrasps(task.scene, 190, none), UsageError);
+}
+
+TEST(DemoGeneratorTest, StandingPourDemonstrationsShowTheCupAtNewPlaces) {
+  const Task task = loadTask("pour_standing.yaml", "kitchen_standing_demo.yaml");
+  DemoGenOptions options = fewDemos(2, 5);
+  options.grasp_yaw_deg = 180;
+  std::vector<GeneratedDemonstration> made;
+  for (int index = 0; index < 2; ++index) {
+    auto demo = generateDemonstration(task.robot, task.scene, task.expanded, options, index);
+    ASSERT_TRUE(demo.has_value()) << index;
+    expectValidDemonstration(task, *demo);
+    made.push_back(std::move(*demo));
+  }
+  const auto cup = [](const GeneratedDemonstration& d) {
+    return d.scene.findObject("Cup")->pose.translation();
+  };
+  const auto turn = [](const GeneratedDemonstration& d) {
+    return d.scene.findObject("Bottle")->grasp.linear();
+  };
+  EXPECT_GT((cup(made[0]) - cup(made[1])).norm(), 1e-3);
+  EXPECT_FALSE(turn(made[0]).isApprox(turn(made[1]), 1e-3));
+}
+
 TEST(HumanTimingTest, SampleTimesStrictlyIncreaseToTheEnd) {
   // 18.56 s at 100 Hz: 1856 * 0.01 and 18.56 differ by a rounding; one sample of them is kept.
   for (const double end : {18.56, 18.565, 0.0, 1.0}) {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -80,6 +82,17 @@ TEST(AlignmentTest, TheExtraStopAndTheWeakKeyframeMisleadPlainDetection) {
   EXPECT_GE(misdetected, 1);
 }
 
+/// Whether every node of every demonstration is within 0.2 s of its true time.
+bool matchesTruth(const Alignment& alignment, const std::vector<Demonstration>& demos) {
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    const std::vector<double>& truth = *demos[d].keyframes;
+    if (alignment.keyframes[d].size() != truth.size()) return false;
+    for (std::size_t i = 0; i < truth.size(); ++i)
+      if (std::abs(alignment.keyframes[d][i] - truth[i]) > 0.2) return false;
+  }
+  return true;
+}
+
 TEST(AlignmentTest, ConsensusOutvotesASpuriousNodeWithoutDescriptors) {
   // The default options: evidence alone.
   const Alignment alignment = alignDemonstrations(trainedModel(), taskDemonstrations(12));
@@ -93,15 +106,45 @@ TEST(AlignmentTest, ConsensusOutvotesASpuriousNodeWithoutDescriptors) {
   }
 }
 
-/// Whether every node of every demonstration is within 0.2 s of its true time.
-bool matchesTruth(const Alignment& alignment, const std::vector<Demonstration>& demos) {
-  for (std::size_t d = 0; d < demos.size(); ++d) {
-    const std::vector<double>& truth = *demos[d].keyframes;
-    if (alignment.keyframes[d].size() != truth.size()) return false;
-    for (std::size_t i = 0; i < truth.size(); ++i)
-      if (std::abs(alignment.keyframes[d][i] - truth[i]) > 0.2) return false;
+/// Five demonstrations of one task: `odd` styles the second and the fourth.
+std::vector<Demonstration> twoOddDemonstrations(std::uint64_t task_seed,
+                                                const std::function<void(DemoStyle&)>& odd) {
+  const test::SyntheticTask task = test::randomTask(task_seed, 5);
+  std::vector<Demonstration> demos;
+  for (int i = 0; i < 5; ++i) {
+    DemoStyle style;
+    style.seed = task_seed * 100 + static_cast<std::uint64_t>(i);
+    style.speed = 0.8 + 0.1 * i;
+    if (i == 1 || i == 3) odd(style);
+    demos.push_back(demonstrate(task, style, "task_" + std::to_string(i)));
   }
-  return true;
+  return demos;
+}
+
+TEST(AlignmentTest, TheMajorityOfDemonstrationsDecidesTheNodeCount) {
+  // Two of five demonstrations stop half-way through a move, two others pass a node without
+  // stopping: each is a minority, so the median of the demonstrations' own counts keeps 5.
+  for (const std::uint64_t task : {11u, 12u, 13u}) {
+    const auto extra = twoOddDemonstrations(task, [](DemoStyle& s) { s.extra_stop_in_move = 1; });
+    const Alignment a = alignDemonstrations(trainedModel(), extra);
+    EXPECT_EQ(a.nodes, 5) << task;
+    ASSERT_EQ(a.own_nodes.size(), 5u);
+    EXPECT_GE(std::count(a.own_nodes.begin(), a.own_nodes.end(), 5), 3) << task;
+    // Where the nodes go is placement's business (the descriptors put the extra stop right).
+    EXPECT_TRUE(matchesTruth(alignDemonstrations(trainedModel(), extra, refined()), extra)) << task;
+    const auto weak = twoOddDemonstrations(task, [](DemoStyle& s) { s.weak_node = 2; });
+    EXPECT_EQ(alignDemonstrations(trainedModel(), weak).nodes, 5) << task;
+  }
+}
+
+TEST(AlignmentTest, TheEvidenceRuleSumsOverTheDemonstrations) {
+  const std::vector<Demonstration> demos = taskDemonstrations(12);
+  AlignmentOptions options;
+  options.node_count = NodeCountRule::kEvidence;
+  const Alignment a = alignDemonstrations(trainedModel(), demos, options);
+  EXPECT_TRUE(a.own_nodes.empty());
+  const auto best = std::max_element(a.evidence_by_nodes.begin(), a.evidence_by_nodes.end());
+  EXPECT_EQ(a.nodes, static_cast<int>(best - a.evidence_by_nodes.begin()) + 2);
 }
 
 TEST(AlignmentTest, SegmentDescriptorsPickTheTrueNodeOverTheExtraStop) {

@@ -288,5 +288,164 @@ TEST(CoverageTest, RefusesKeyframesThatDoNotFitTheNodes) {
   EXPECT_THROW(demonstrationCoverage(elsewhere, movingCup(), {0.0, 0.5, 1.0}), InputError);
 }
 
+TEST(ClopperPearsonTest, BoundsMatchTheExactIntervalsKnownValues) {
+  EXPECT_NEAR(clopperPearsonLower(20, 20), 0.8316, 1e-4);  // 0.025^(1/20)
+  EXPECT_NEAR(clopperPearsonLower(19, 20), 0.7513, 1e-4);
+  EXPECT_NEAR(clopperPearsonLower(10, 20), 0.2720, 1e-4);
+  EXPECT_EQ(clopperPearsonLower(0, 20), 0.0);
+  EXPECT_NEAR(clopperPearsonUpper(10, 20), 0.7280, 1e-4);
+  EXPECT_NEAR(clopperPearsonUpper(0, 20), 1 - 0.8316, 1e-4);
+  EXPECT_EQ(clopperPearsonUpper(20, 20), 1.0);
+  EXPECT_NEAR(clopperPearsonLower(20, 20, 0.9), std::pow(0.05, 1.0 / 20), 1e-12);
+  // Nothing tried: nothing known.
+  EXPECT_EQ(clopperPearsonLower(0, 0), 0.0);
+  EXPECT_EQ(clopperPearsonUpper(0, 0), 1.0);
+}
+
+TEST(ClopperPearsonTest, RefusesCountsAndConfidencesOutOfRange) {
+  EXPECT_THROW(clopperPearsonLower(3, 2), UsageError);
+  EXPECT_THROW(clopperPearsonLower(-1, 2), UsageError);
+  EXPECT_THROW(clopperPearsonUpper(1, 2, 1.0), UsageError);
+  EXPECT_THROW(clopperPearsonUpper(1, 2, 0.0), UsageError);
+}
+
+/// The moving Cup with a fixed Table at (0.6, 0, 0.7), turned 30 degrees about z.
+Demonstration cupOverTable() {
+  Demonstration demo = movingCup();
+  robot::SceneObject table;
+  table.name = "Table";
+  table.shape.kind = robot::CollisionShape::Kind::kBox;
+  table.shape.size = Eigen::Vector3d(0.8, 0.8, 0.04);
+  table.pose = Pose{Eigen::Vector3d(0.6, 0, 0.7), Eigen::Vector3d(0, 0, 30)}.toIsometry();
+  demo.scene.objects.push_back(table);
+  return demo;
+}
+
+/// The Cup's orientation within 0.05 rad per rpy angle of its recorded one (its x axis along
+/// world +y), in the world frame.
+DomainConstraint cupOrientationBox() {
+  strategy::Region region = box({-0.05, -0.05, -0.05}, {0.05, 0.05, 0.05});
+  region.offset.rpy_deg = Eigen::Vector3d(0, 0, 90);
+  return constraint("Cup", Quantity::kOrientation, region);
+}
+
+/// An axis cone of the Cup in the world frame about the world direction the offset turns +z to.
+DomainConstraint cupAxisCone(Quantity axis, const Eigen::Vector3d& offset_rpy_deg,
+                             double half_angle_deg) {
+  strategy::Region region = cone(half_angle_deg);
+  region.offset.rpy_deg = offset_rpy_deg;
+  return constraint("Cup", axis, region);
+}
+
+std::vector<const DomainConstraint*> pointers(const std::vector<DomainConstraint>& constraints) {
+  std::vector<const DomainConstraint*> all;
+  for (const DomainConstraint& c : constraints) all.push_back(&c);
+  return all;
+}
+
+OverlapOptions allowanceSamples() {
+  OverlapOptions options;
+  options.samples = 2000;
+  return options;
+}
+
+TEST(AllowanceTest, AxisConesThatContainAnOrientationBoxAllowAllOfIt) {
+  // Within 0.05 rad per angle, the z and x axes tilt by at most 4.1 degrees.
+  const std::vector<DomainConstraint> cones = {
+      cupAxisCone(Quantity::kAxisZ, Eigen::Vector3d::Zero(), 5),
+      cupAxisCone(Quantity::kAxisX, Eigen::Vector3d(-90, 0, 0), 5)};
+  EXPECT_DOUBLE_EQ(constraintAllowance(cupOrientationBox(), pointers(cones), cupOverTable(), 0.0,
+                                       1.0, allowanceSamples()),
+                   1.0);
+  // The same-quantity IoU cannot compare them.
+  EXPECT_THROW(regionOverlap(cones[0], cupOrientationBox()), UsageError);
+}
+
+TEST(AllowanceTest, ACutThroughTheBoxAllowsItsShare) {
+  // A hemisphere about world +y keeps the z axes leaning towards +y: half of the box.
+  const std::vector<DomainConstraint> cones = {
+      cupAxisCone(Quantity::kAxisZ, Eigen::Vector3d(-90, 0, 0), 90),
+      cupAxisCone(Quantity::kAxisX, Eigen::Vector3d(-90, 0, 0), 5)};
+  EXPECT_NEAR(constraintAllowance(cupOrientationBox(), pointers(cones), cupOverTable(), 0.0, 1.0,
+                                  allowanceSamples()),
+              0.5, 0.04);
+}
+
+TEST(AllowanceTest, APositionBoxInAnotherFrameAllowsTheCylinderItContains) {
+  // The Cup's opening at t = 0.5 and 3 cm about the opening's z axis, up to 10 cm above.
+  const Pose opening{Eigen::Vector3d(0.5, 0, 0.85), Eigen::Vector3d(0, 0, 90)};
+  const auto truth = constraint("Cup.opening", Quantity::kPosition, cylinder("world", opening));
+  // In the Table's frame the cylinder spans z 0.15 ... 0.25 and less than 0.2 across.
+  strategy::Region around = box({-0.3, -0.3, 0.1}, {0.3, 0.3, 0.3});
+  around.frame = "Table";
+  const std::vector<DomainConstraint> contains = {
+      constraint("Cup.opening", Quantity::kPosition, around)};
+  const Demonstration demo = cupOverTable();
+  EXPECT_DOUBLE_EQ(
+      constraintAllowance(truth, pointers(contains), demo, 0.0, 1.0, allowanceSamples()), 1.0);
+  strategy::Region lower = around;
+  lower.max[2] = 0.2;
+  const std::vector<DomainConstraint> half = {
+      constraint("Cup.opening", Quantity::kPosition, lower)};
+  EXPECT_NEAR(constraintAllowance(truth, pointers(half), demo, 0.0, 1.0, allowanceSamples()), 0.5,
+              0.04);
+  // The Table does not move with the Cup: a constraint it breaks forbids every sample.
+  std::vector<DomainConstraint> broken = contains;
+  broken.push_back(constraint("Table", Quantity::kPosition, sphere(0.1, Eigen::Vector3d::Zero())));
+  EXPECT_EQ(constraintAllowance(truth, pointers(broken), demo, 0.0, 1.0, allowanceSamples()), 0.0);
+}
+
+TEST(AllowanceTest, SamplesComeFromTheSegmentAndTheMovedBodyIsMeasuredAgain) {
+  // Turning the Cup about its origin leaves H1 (the same origin) in place: H1 within x <= 0.3
+  // holds on 4 of the 11 samples of 0 ... 1 s, and on the one sample of a node at 0.2 s.
+  std::vector<DomainConstraint> learned = {
+      cupAxisCone(Quantity::kAxisZ, Eigen::Vector3d::Zero(), 5),
+      constraint("H1", Quantity::kPosition, box({-1, -1, 0}, {0.3, 1, 2}))};
+  const Demonstration demo = cupOverTable();
+  const OverlapOptions options = allowanceSamples();
+  EXPECT_NEAR(constraintAllowance(cupOrientationBox(), pointers(learned), demo, 0.0, 1.0, options),
+              4.0 / 11.0, 0.04);
+  EXPECT_EQ(constraintAllowance(cupOrientationBox(), pointers(learned), demo, 0.2, 0.2, options),
+            1.0);
+  EXPECT_EQ(constraintAllowance(cupOrientationBox(), pointers(learned), demo, 0.5, 0.5, options),
+            0.0);
+}
+
+TEST(AllowanceTest, NothingLearnedAllowsEverything) {
+  EXPECT_EQ(constraintAllowance(cupOrientationBox(), {}, cupOverTable(), 0.0, 1.0), 1.0);
+}
+
+TEST(AllowanceTest, AVelocityIsTestedOnTheDrawnValueAgainstTheSameQuantity) {
+  // H1 moves at 1 m/s along x; the true box around that, learned boxes of the same quantity.
+  const auto truth = constraint("H1", Quantity::kVelocity, box({0.9, -0.1, -0.1}, {1.1, 0.1, 0.1}));
+  const std::vector<DomainConstraint> learned = {
+      constraint("H1", Quantity::kVelocity, box({0.9, -0.1, -0.1}, {1.0, 0.1, 0.1})),
+      // Not the same quantity: no part of this score.
+      constraint("H1", Quantity::kPosition, sphere(0.01, Eigen::Vector3d::Zero()))};
+  EXPECT_NEAR(
+      constraintAllowance(truth, pointers(learned), cupOverTable(), 0.0, 1.0, allowanceSamples()),
+      0.5, 0.04);
+}
+
+TEST(AllowanceTest, TheSameSeedGivesTheSameScoreAndBadInputIsRefused) {
+  const std::vector<DomainConstraint> cones = {
+      cupAxisCone(Quantity::kAxisZ, Eigen::Vector3d(-90, 0, 0), 90)};
+  const Demonstration demo = cupOverTable();
+  OverlapOptions options = allowanceSamples();
+  const double once =
+      constraintAllowance(cupOrientationBox(), pointers(cones), demo, 0, 1, options);
+  EXPECT_EQ(constraintAllowance(cupOrientationBox(), pointers(cones), demo, 0, 1, options), once);
+  EXPECT_THROW(constraintAllowance(cupOrientationBox(), pointers(cones), demo, 1, 0, options),
+               UsageError);
+  strategy::Region handle = cone(90);
+  handle.frame = "Cup.handle";  // a feature the Cup does not have
+  const std::vector<DomainConstraint> elsewhere = {constraint("Cup", Quantity::kAxisZ, handle)};
+  EXPECT_THROW(constraintAllowance(cupOrientationBox(), pointers(elsewhere), demo, 0, 1, options),
+               InputError);
+  options.samples = 0;
+  EXPECT_THROW(constraintAllowance(cupOrientationBox(), pointers(cones), demo, 0, 1, options),
+               UsageError);
+}
+
 }  // namespace
 }  // namespace stratagem::learning

@@ -217,9 +217,16 @@ TEST(StrategyLearningTest, MoreDemonstrationsGiveLargerRegionsCoveringAll) {
     }
     return 0.0;
   };
-  const LearnedStrategy learned = learnStrategy(three.demos, three.keyframes);
-  EXPECT_LT(volume_of(learnStrategy(one.demos, one.keyframes)), volume_of(learned));
+  // The hulls, without growth: more demonstrations enclose more.
+  LearningOptions hull;
+  hull.grow = false;
+  const LearnedStrategy learned = learnStrategy(three.demos, three.keyframes, hull);
+  const double alone = volume_of(learnStrategy(one.demos, one.keyframes, hull));
+  EXPECT_LT(alone, volume_of(learned));
   expectHoldsOnTraining(learned.strategy, three);
+  // One demonstration shows no spread: its regions grow by the prior.
+  EXPECT_GT(volume_of(learnStrategy(one.demos, one.keyframes)), 10 * alone);
+  expectHoldsOnTraining(learnStrategy(three.demos, three.keyframes).strategy, three);
 }
 
 TEST(StrategyLearningTest, AStillObjectGivesATightConstraintAndAFreeOneNone) {

@@ -29,6 +29,13 @@ struct DemoGenOptions {
   std::string name = "demo";         ///< file stems NAME_01, NAME_02, ... (non-empty)
   double placement_jitter_m = 0.05;  ///< fixed objects moved on the table per demonstration
   double placement_yaw_deg = kDefaultPlacementYawDeg;  ///< and turned about the vertical
+  /// The fixed objects the strategy's constraints name (taskObjects of placement.h: a cup to
+  /// pour into) are placed anywhere within +- this of their scene place instead, >= 0.
+  double task_area_m = 0.15;
+  /// Each held object's grasp turned about the object's own z axis within +- this per
+  /// demonstration (turnedGrasps of placement.h: a bottle grasped at another turn), degrees,
+  /// in [0, 180].
+  double grasp_yaw_deg = 0;
   TimingOptions timing;                 ///< sample rate, pauses, time warping, natural speed
   NoiseOptions noise;                   ///< sensor noise
   std::string planner = "tdcsp-birrt";  ///< a name of planning::plannerNames()

@@ -17,14 +17,26 @@
 ///   demonstration at the middle of the arc's true segment or at the node's true time) among
 ///   those of the mapped node, or of the learned arcs between the true arc's mapped nodes. A
 ///   true constraint with no such learned one, or any without a node map, is unmatched;
+/// - allowance: each true constraint's share allowed by ALL those learned constraints
+///   (constraintAllowance of learning_metrics.h, which counts equivalent forms such as a true
+///   orientation box against learned axis cones), over the arc's true segment (the node's
+///   true time) of the first training demonstration; 0 without a node map or when not
+///   comparable (a frame the demonstration does not have);
 /// - coverage: each held-out demonstration aligned to the learned node count (its keyframes
 ///   withheld), demonstrationCoverage pooled over them, each filtered as learning filters its
 ///   demonstrations (smoothedDemonstration: the motion is measured, not the sensor noise);
-/// - planning: in `new_scenes` placements of the plan scene (placedScene with the robot check)
+/// - planning: in `new_scenes` placements of the plan scene (placedScene with the robot check,
+///   the truth's own fixed objects within the generator's task area and the grasps turned
+///   within its grasp yaw, as demo-gen places its scenes)
 ///   the learned strategy is planned (planStrategy from the scene's start configuration) and,
 ///   with a node map, the plan is validated against the TRUE strategy, each true node at its
-///   mapped learned node's time (as `stratagem check` does);
+///   mapped learned node's time (as `stratagem check` does); the planned and satisfied shares
+///   with the lower ends of their exact 95% (Clopper–Pearson) intervals;
 /// - the wall-clock time of alignment and learning.
+///
+/// evaluateLearningSeeds repeats the evaluation per seed (other demonstrations and scenes)
+/// and keeps, per training count, the worst row: the fewest satisfied plans, then the lower
+/// coverage.
 
 #include <cstdint>
 #include <filesystem>
@@ -45,9 +57,9 @@ namespace stratagem::demos {
 
 /// How evaluateLearning evaluates.
 struct LearnEvalOptions {
-  std::vector<int> train_counts{1, 3, 10};         ///< demonstrations learned from, each >= 1
+  std::vector<int> train_counts{1, 3, 5, 10};      ///< demonstrations learned from, each >= 1
   int held_out = 5;                                ///< demonstrations kept back for coverage, >= 0
-  int new_scenes = 5;                              ///< plan scenes tried, >= 0
+  int new_scenes = 20;                             ///< plan scenes tried, >= 0
   std::uint64_t seed = 1;                          ///< of the demonstrations and the new scenes
   double budget_s = 20;                            ///< planning budget of one new scene, s (> 0)
   double keyframe_margin_s = 0.2;                  ///< a node time matches within this, s (> 0)
@@ -58,6 +70,8 @@ struct LearnEvalOptions {
   learning::LearningOptions learning;    ///< how the strategy is learned
   learning::AlignmentOptions alignment;  ///< how the segmenter's keyframes are aligned
   learning::OverlapOptions overlap;      ///< Monte Carlo IoU samples and seed
+  /// Monte Carlo samples of each allowance (> 0); its seed and extent are `overlap`'s.
+  int allowance_samples = 2000;
   /// Learn from the true keyframes instead of the segmenter's alignment, for the training and
   /// the held-out demonstrations alike: the figures then measure constraint learning alone.
   bool true_keyframes = false;
@@ -74,6 +88,9 @@ struct ConstraintMatch {
   std::string truth;    ///< the true constraint, short form
   std::string learned;  ///< the matched learned constraint, short form; empty when unmatched
   learning::RegionOverlap overlap;  ///< when matched
+  /// The share of the true region the learned constraints of the mapped arcs (node) allow,
+  /// in [0, 1]; 0 without a node map or when not comparable (file comment).
+  double allowance = 0;
 };
 
 /// The scores of one training count.
@@ -90,6 +107,7 @@ struct LearnEvalRow {
   std::vector<ConstraintMatch> matches;  ///< one per true constraint, in the strategy's order
   int matched = 0;                       ///< true constraints with a learned match
   double mean_iou = 0;                   ///< over the matched ones (0 when none)
+  double mean_allowance = 0;             ///< over every true constraint (0 when none)
   double volume_ratio = 0;   ///< geometric mean of learned / true volume over the matched ones
   int coverage_samples = 0;  ///< held-out samples tested
   int coverage_inside = 0;   ///< of those, inside the learned constraints
@@ -99,6 +117,11 @@ struct LearnEvalRow {
   int planned = 0;           ///< of those, scenes where the learned strategy was planned
   int satisfied = 0;         ///< of those, plans that satisfy the true strategy
   double learning_s = 0;     ///< alignment and learning, wall-clock seconds
+  /// Lower end of the exact 95% (Clopper–Pearson) interval of planned / scenes; 0 without
+  /// scenes.
+  double planned_lower95 = 0;
+  /// Lower end of the exact 95% interval of satisfied / scenes; 0 without scenes.
+  double satisfied_lower95 = 0;
   /// Why the first new scene failed, when it did by bad input or the true strategy (else
   /// empty; a plan not found in the budget leaves no note).
   std::string plan_note;
@@ -119,11 +142,12 @@ struct LearnEvalResult {
 
 /// Where evaluateLearning is, for a progress display.
 struct LearnEvalProgress {
-  std::string stage;     ///< "generating", "learning", "scoring", "planning"
-  int train = 0;         ///< the training count being evaluated (0 while generating)
-  int step = 0;          ///< 0-based step within the stage (demonstration, scene)
-  int steps = 0;         ///< steps of the stage
-  double elapsed_s = 0;  ///< since evaluateLearning began
+  std::string stage;       ///< "generating", "learning", "scoring", "planning"
+  int train = 0;           ///< the training count being evaluated (0 while generating)
+  int step = 0;            ///< 0-based step within the stage (demonstration, scene)
+  int steps = 0;           ///< steps of the stage
+  double elapsed_s = 0;    ///< since evaluateLearning began
+  std::uint64_t seed = 0;  ///< the evaluation's seed (LearnEvalOptions::seed)
 };
 
 /// Called at every step (may be empty).
@@ -142,5 +166,33 @@ LearnEvalResult evaluateLearning(const strategy::StrategyGraph& truth,
                                  const learning::SegmenterModel& segmenter,
                                  const LearnEvalOptions& options,
                                  const LearnEvalCallback& progress = {});
+
+/// One seed's evaluation.
+struct LearnEvalSeedRun {
+  std::uint64_t seed = 0;  ///< LearnEvalOptions::seed of the run
+  LearnEvalResult result;  ///< what evaluateLearning found with it
+};
+
+/// A training count's worst row over the seeds and the seed it came from.
+struct LearnEvalWorstRow {
+  std::uint64_t seed = 0;  ///< the run it comes from
+  LearnEvalRow row;        ///< fewest satisfied plans; of those, the lowest coverage
+};
+
+/// What evaluateLearningSeeds found.
+struct LearnEvalSeedsResult {
+  std::vector<LearnEvalSeedRun> runs;    ///< per seed, in the order given
+  std::vector<LearnEvalWorstRow> worst;  ///< per training count, in the options' order
+};
+
+/// evaluateLearning once per seed of `seeds` (options.seed replaced; its progress reports
+/// that seed) and, per training count, the worst row over the seeds: the fewest satisfied
+/// plans, ties by the lower coverage, then the earlier seed. Throws UsageError when `seeds`
+/// is empty, and as evaluateLearning does.
+LearnEvalSeedsResult evaluateLearningSeeds(
+    const strategy::StrategyGraph& truth, const robot::RobotModel& robot,
+    const robot::Scene& demo_scene, const robot::Scene& plan_scene,
+    const learning::SegmenterModel& segmenter, const LearnEvalOptions& options,
+    const std::vector<std::uint64_t>& seeds, const LearnEvalCallback& progress = {});
 
 }  // namespace stratagem::demos

@@ -5,14 +5,27 @@
 #include "stratagem/core/rng.h"
 #include "stratagem/robot/robot_model.h"
 #include "stratagem/robot/scene.h"
+#include "stratagem/strategy/strategy_graph.h"
+
+#include <string>
+#include <vector>
 
 namespace stratagem::demos {
 
 /// Largest yaw turn of a placed object by default, degrees.
 inline constexpr double kDefaultPlacementYawDeg = 10.0;
 
+/// Fixed objects placed within a wider square than the jitter: the objects a task is about (a
+/// cup to pour into, a block to grasp), so that demonstrations and new scenes show them at
+/// places far apart.
+struct TaskArea {
+  std::vector<std::string> objects;  ///< names of fixed objects of the scene
+  double half_width_m = 0.15;        ///< x and y within +- this of the scene's place, >= 0
+};
+
 /// `scene` with its fixed objects (no `held_by`) moved by up to `jitter_m` in world x and y
-/// (uniform) and turned by up to `yaw_deg` about the world z axis through their origin.
+/// (uniform; the objects of `area` by up to its half width instead) and turned by up to
+/// `yaw_deg` about the world z axis through their origin.
 ///
 /// Which objects move: a fixed box that another fixed object stands on (the other's lowest
 /// point within 1 cm of the box's top, its centre over the box's top face) is a support, such
@@ -23,9 +36,20 @@ inline constexpr double kDefaultPlacementYawDeg = 10.0;
 /// than they were; and, when `robot` is given, the robot at the scene's start configuration,
 /// with its held objects, touches no placed object. An object is drawn again (at most 20 times
 /// each) when it breaks a rule and stays where it was when no draw keeps them. Pre-condition:
-/// jitter_m >= 0, yaw_deg >= 0 (UsageError).
+/// jitter_m >= 0, yaw_deg >= 0, area.half_width_m >= 0 (UsageError).
 robot::Scene placedScene(const robot::Scene& scene, double jitter_m, Rng& rng,
                          double yaw_deg = kDefaultPlacementYawDeg,
-                         const robot::RobotModel* robot = nullptr);
+                         const robot::RobotModel* robot = nullptr, const TaskArea& area = {});
+
+/// `scene` with the grasp of every held object turned about the object's own z axis by a
+/// uniform angle within +-yaw_deg (one draw per held object, in scene order; none when yaw_deg
+/// is 0): a bottle grasped at another turn about its axis. Pre-condition: yaw_deg in [0, 180]
+/// (UsageError).
+robot::Scene turnedGrasps(const robot::Scene& scene, double yaw_deg, Rng& rng);
+
+/// The fixed objects of `scene` that `strategy`'s node and arc constraints name, as the
+/// constrained object or as the region's frame (`Cup` for `Cup.opening`), in scene order.
+std::vector<std::string> taskObjects(const strategy::StrategyGraph& strategy,
+                                     const robot::Scene& scene);
 
 }  // namespace stratagem::demos

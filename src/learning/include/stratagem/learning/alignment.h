@@ -9,14 +9,25 @@
 ///    between (above the threshold or not: a weak keyframe is still a peak); a node's evidence
 ///    is the log-odds log(p / (1 - p)) of the event's probability, clamped to
 ///    +-kMaxNodeEvidence.
-/// 2. K: AlignmentOptions::nodes when given; else the K with the best total evidence, the sum
-///    over the demonstrations of the best evidence of K - 2 inner nodes in that demonstration
-///    (ordered, at least the detection's minimum separation apart and from both ends). A peak
-///    above p = 0.5 adds evidence, one below costs it, so a spurious peak in one demonstration
-///    is outvoted by the others' lack of one, and a weak keyframe in one is kept by the
-///    others' strong ones. Ties go to the smaller K.
+/// 2. K: AlignmentOptions::nodes when given; else by AlignmentOptions::node_count:
+///    - kMajority (the default): each demonstration's own K, the K of the best evidence of its
+///      K - 2 inner nodes (ordered, at least the detection's minimum separation apart and from
+///      both ends; a peak above p = 0.5 adds evidence, one below costs it; ties to the smaller
+///      K), and K the median of those (with an even count, of the two middle ones the one of
+///      better total evidence), at most the largest K every demonstration can hold. One
+///      demonstration's strong spurious stop is then one vote, not a node for all of them,
+///      and a short true pause counts when most demonstrations show it;
+///    - kEvidence: the K with the best total evidence, the sum over the demonstrations of their
+///      best evidence for K. A few demonstrations' strong spurious stops can outweigh the
+///      others' weak cost of an extra node (seed 8 of the README: 7 nodes for 6).
 /// 3. Per demonstration, the K - 2 inner nodes with the best evidence (dynamic programming over
-///    the candidates, order and separation as above).
+///    the candidates, order and separation as above). Then, with several demonstrations and
+///    AlignmentOptions::phase_sigma > 0, drawn to a common phase: each node's phase (its time
+///    as a share of its demonstration's) has the consensus phase, the median over the
+///    demonstrations, and each demonstration is placed again maximising its evidence plus
+///    -(phase - consensus)^2 / (2 phase_sigma^2) per inner node, the consensus recomputed,
+///    until nothing changes (at most 5 rounds). A demonstration whose strong spurious stop and
+///    weak true node shift every later node by one is then placed like the others.
 /// 4. Correspondence by what the segments look like. A segment's descriptor holds, for each
 ///    pose entity that moves, the share of its path length and of its rotation angle that lies
 ///    in the segment; for each hand G<n> whose mean joint value changes, the segment's change
@@ -44,12 +55,22 @@ namespace stratagem::learning {
 /// Largest magnitude of a node's evidence (log-odds), so that p = 0 or 1 stays finite.
 inline constexpr double kMaxNodeEvidence = 20.0;
 
+/// How the node count is chosen (file comment, step 2).
+enum class NodeCountRule {
+  kMajority,  ///< the median of the demonstrations' own node counts
+  kEvidence,  ///< the best summed evidence
+};
+
 /// How demonstrations are aligned.
 struct AlignmentOptions {
   /// Threshold of the plain detections and the minimum separation of all nodes.
   KeyframeDetectionOptions detection;
   std::optional<int> nodes;        ///< K (>= 2) for every demonstration; consensus if unset
+  NodeCountRule node_count = NodeCountRule::kMajority;  ///< the consensus rule
   double descriptor_sigma = 0.05;  ///< sigma of the segment agreement term, > 0
+  /// Sigma of the phase agreement term (step 3), a share of the demonstration's duration;
+  /// >= 0, 0: no phase consensus.
+  double phase_sigma = 0.1;
   /// Rounds of step 4, >= 0; 0 (the default): evidence alone. The refinement puts right a
   /// demonstration with an extra stop among ones that agree, but path shares mislead it on
   /// paths that wander (planned ones, several metres of hand path for half a metre's move):
@@ -77,10 +98,14 @@ struct Alignment {
   /// The total evidence of each K tried when K was chosen by consensus, from K = 2 (empty when
   /// AlignmentOptions::nodes was given or there is one demonstration).
   std::vector<double> evidence_by_nodes;
+  /// Per demonstration, its own K (kMajority only; empty otherwise).
+  std::vector<int> own_nodes;
   std::vector<std::string> descriptor_names;  ///< "Cup.path", "Cup.rotation", "G1.aperture", ...
   /// Per segment (K - 1): the consensus descriptor, one value per descriptor name.
   std::vector<std::vector<double>> consensus;
   int refinements = 0;  ///< rounds of step 4 that were run
+  /// Per node, the consensus phase of step 3 (empty when it was not run).
+  std::vector<double> phases;
 };
 
 /// Aligns `demos` to one node sequence as the file comment says. Throws UsageError for no

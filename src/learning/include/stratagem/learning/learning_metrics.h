@@ -27,6 +27,29 @@
 /// at its offset (the constraints module's frame change and regions). An arc's sample is
 /// inside when every constraint of the arc holds on it (an arc without constraints holds every
 /// sample); a node's sample, the one nearest its time, when every constraint of the node does.
+///
+/// Allowance: how much of a true constraint c a set L of learned constraints allows, counting
+/// equivalent forms (a true orientation box against learned axis cones). Each of S seeded
+/// samples (OverlapOptions::samples) picks a demonstration sample uniformly from a segment (a
+/// node: its one sample), draws a value x uniformly in c's region (rejection sampling in the
+/// domain regionOverlap uses for c's quantity, c's frame resolved at that sample) and moves
+/// the rigid body that carries c's object (rigidBodyOf; a feature's whole object with it)
+/// minimally so that c's quantity of c's object in c's frame (as it stands) equals x:
+/// - position: the body is translated;
+/// - axis_x/y/z: the body is turned about the entity's origin by the shortest rotation taking
+///   the entity's axis to x;
+/// - orientation: the entity's rotation is set to x, its origin kept.
+/// The sample is allowed when every constraint of L holds on the moved state: a position,
+/// orientation or axis constraint whose object or frame lies on the moved body is measured on
+/// the moved world poses; the others, and velocity, force and joint constraints, on the
+/// unmoved sample. Quantities that cannot be moved so (velocity, force, torque, joints) are
+/// scored by the same rule restricted to L's constraints of c's object and quantity, tested
+/// on x itself. Allowance = allowed samples / samples: 1 when L is empty (nothing is
+/// forbidden), and 1 when c's region cannot be sampled (constraints::kMaxRejectionDraws draws
+/// in a row miss it: nothing of it to forbid). Membership and frame change are the constraints
+/// module's, as for holdsOn and regionOverlap.
+///
+/// Success shares of n trials are bounded by the exact (Clopper–Pearson) two-sided interval.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -115,5 +138,27 @@ struct Coverage {
 /// `demo` does not have; UsageError as makeRegion does for a region that does not fit.
 Coverage demonstrationCoverage(const strategy::StrategyGraph& learned, const Demonstration& demo,
                                const std::vector<double>& keyframes);
+
+/// The share of `truth`'s region that `learned` (none null) allows, as the file comment says, the
+/// samples drawn from the samples of `demo` nearest `from_time` to nearest `to_time` (seconds;
+/// equal times: a node's one sample), seeded by options.seed, the domain cut at
+/// options.unbounded_extent. In [0, 1]. Throws UsageError for options out of range, from_time
+/// > to_time or a demonstration without samples; InputError as framePose and
+/// constrainedValues do for an object or frame that `demo` does not have; UsageError as
+/// makeRegion does for a region that does not fit its quantity.
+double constraintAllowance(const strategy::DomainConstraint& truth,
+                           std::span<const strategy::DomainConstraint* const> learned,
+                           const Demonstration& demo, double from_time, double to_time,
+                           const OverlapOptions& options = {});
+
+/// The lower end of the exact (Clopper–Pearson) two-sided `confidence` interval of a success
+/// probability from `successes` of `trials`: the (1 - confidence) / 2 quantile of
+/// Beta(successes, trials - successes + 1); 0 when successes == 0. Throws UsageError unless
+/// 0 <= successes <= trials and 0 < confidence < 1.
+double clopperPearsonLower(int successes, int trials, double confidence = 0.95);
+
+/// The upper end of that interval: the (1 + confidence) / 2 quantile of Beta(successes + 1,
+/// trials - successes); 1 when successes == trials. Throws as clopperPearsonLower does.
+double clopperPearsonUpper(int successes, int trials, double confidence = 0.95);
 
 }  // namespace stratagem::learning

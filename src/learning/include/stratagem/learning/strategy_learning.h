@@ -15,10 +15,14 @@
 ///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone) and velocity
 ///   (box, sphere, cylinder, cone; unless LearningOptions::velocity is off); every hand G<n>
 ///   with joints (box); every sensor F<n> with force (every type);
-/// - frames: world and, per moving rigid body (an object and its features, a held object with
-///   its holder), one frame: its object's first feature, else the object, else the hand TCP
-///   (features are the symbolic frames a scene defines so that strategies transfer). Fixed
-///   objects are the world's body. Joints are in the world frame only, forces in every frame;
+/// - frames: world and every scene object and feature, moving or standing still (a cup standing
+///   at a new place in each demonstration is where only its own frame keeps a region tight),
+///   and every free hand TCP that moves in the first demonstration: per rigid body its object's features (name order), then the
+///   object, each only when turned unlike the ones before (an offset in position alone gives
+///   the same regions); a TCP holding an object is left to the object's frames. Each frame is
+///   resolved in each demonstration at its own pose there, recorded or from the scene. Fixed
+///   objects are never constrained themselves (nothing moves them). Joints are in the world
+///   frame only, forces in every frame;
 /// - left out: a hand TCP that holds an object (the object's values say the same and
 ///   transfer to other grasps), an entity in a frame on its own rigid body, and an entity
 ///   whose pose in the
@@ -51,12 +55,30 @@
 /// count as one, and so do a position of body A in a frame on B and one of B in a frame on A — the
 /// candidate of smallest V / W is kept, at most max_axes_per_body axes per body (two fix its
 /// rotation), and of those at most max_per_arc (max_per_node) per arc (node), the smallest first.
-/// Preferences: for directions the world frame (gravity: "upright") and axis_z (a cylinder's
-/// axis) each count as 10% off V / W; for the rest an object frame counts as half of V / W (it
-/// transfers to other scenes; one demonstration cannot tell a still cup's frame from the world),
-/// and so does a feature's position (the point a task is about: an opening, not a centre).
+/// Preferences (kFrameRule, stated in the report): for directions the world frame (gravity:
+/// "upright") and axis_z (a cylinder's axis) each count as 10% off V / W; for the rest an
+/// object frame — a feature (the frames a scene names for tasks: a cup's opening) or a moving
+/// body, not a bare fixed obstacle, which must win by its region alone and which a new scene
+/// need not have — counts as up to half of V / W (it transfers to other scenes; one
+/// demonstration cannot tell a still cup's frame from the world), less with the distance d of a position
+/// from the frame's origin (a factor 2 / (1 + d / 1 m), at least 1: among frames that fit
+/// alike the nearest object wins), and a feature's position counts as half (the point a task
+/// is about: an opening, not a centre). Where the object moved between demonstrations, its
+/// frame's region is the smaller one by far. Each kept constraint in an object frame is
+/// reported with the best world-frame alternative and why it lost.
 /// So one region in two frames of one rotation, or regions a hair of motion apart, go the
 /// preferred way; then the earlier object.
+///
+/// Growth beyond the demonstrations' hull: every kept region is grown, bound by bound, by how
+/// far one demonstration passes that bound of the region fitted to the others (leave-one-out:
+/// the growth with which that bound holds LearningOptions::growth_share of the left-out
+/// demonstration's values, averaged over the demonstrations; region_growth.h), the expected
+/// shortfall of a demonstration not seen. A cylinder whose demonstrations all reach one radius
+/// keeps it while its height grows. With one
+/// demonstration, which shows no spread, by LearningOptions::prior_growth (prior_growth_deg for
+/// cone angles) at every bound. The growth is halved (at most 6 times, then none) until the
+/// region is still what kept it: informative, or a node's change. Solid cones on positions and
+/// angle boxes keep their fit.
 ///
 /// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
 /// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg (one
@@ -82,6 +104,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -112,6 +135,12 @@ struct LearningOptions {
   bool position_cones = false;            ///< fit solid cones to positions too
   bool velocity = true;                   ///< learn velocity constraints
   double duration_margin = 0.15;          ///< relative widening of the duration upper bounds, >= 0
+  /// Growth of a region learned from one demonstration, which shows no spread (m, m/s, N, rad)
+  double prior_growth = 0.01;
+  double prior_growth_deg = 5.0;  ///< and of its cone half angles, degrees, in [0, 180]
+  bool grow = true;               ///< grow kept regions by the demonstrations' spread
+  /// Share of a left-out demonstration's values the others' region is grown to hold, (0, 1]
+  double growth_share = 0.95;
   double still_distance = 0.01;           ///< a TCP or pose moving less is still
   double still_angle_deg = 5.0;           ///< a TCP, pose or joint turning less is still
   double move_distance = 0.03;            ///< a TCP moving more moves
@@ -130,13 +159,33 @@ struct DemoNodes {
   std::vector<double> keyframes;   ///< the time of each node in that demonstration, seconds
 };
 
+/// The best world-frame candidate of a constraint kept in an object frame, and why it lost.
+struct WorldAlternative {
+  std::string summary;         ///< strategy::toShortString of the world-frame constraint
+  double workspace_ratio = 0;  ///< its V / W
+  double sweep_ratio = 0;      ///< its V / V_all
+  std::string refused;         ///< "not informative: ...", or "ranked below FRAME: ..."
+};
+
 /// One constraint learning kept, with its figures.
 struct KeptConstraint {
   std::string summary;         ///< strategy::toShortString of the constraint
-  double volume = 0;           ///< V of the region
+  double volume = 0;           ///< V of the region (grown)
   double workspace_ratio = 0;  ///< V / W
   double sweep_ratio = 0;      ///< V / V_all
+  double growth = 0;  ///< beyond the padding: the quantity's units, degrees for direction cones
+  /// When the constraint is in an object frame: the world-frame alternative it beat.
+  std::optional<WorldAlternative> world_alternative;
 };
+
+/// How learning chooses a constraint's frame, as the learning report states it.
+inline constexpr const char* kFrameRule =
+    "Every scene object and feature (standing or moving) and every free hand is a candidate "
+    "frame, with the world. Per body and quantity the region of least V/W is kept; directions "
+    "prefer the world (gravity) by 10%; every other quantity prefers a feature's frame or a "
+    "moving body's by up to 2x, less with the distance from it (log 2 - log(1 + d / 1 m)); a "
+    "bare fixed obstacle gets no preference. Where world and object fit alike the object wins; "
+    "where the object moved between demonstrations its region is the smaller one.";
 
 /// What learning found on one arc (or, with from == to, one node).
 struct ArcReport {
