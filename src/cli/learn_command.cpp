@@ -16,6 +16,7 @@
 #include "stratagem/learning/alignment.h"
 #include "stratagem/learning/demonstration.h"
 #include "stratagem/learning/segmenter.h"
+#include "stratagem/robot/scene.h"
 #include "stratagem/learning/strategy_learning.h"
 #include "stratagem/strategy/strategy_io.h"
 
@@ -104,6 +105,9 @@ int runLearn(LearnOptions options) {
   }
   if (!options.learning.scene.empty()) {
     options.learning.scene = std::filesystem::absolute(options.learning.scene);
+    // Frames only on what the scene it will be planned in has.
+    for (const robot::SceneObject& object : robot::loadScene(options.learning.scene).objects)
+      options.learning.target_objects.push_back(object.name);
   }
   const learning::LearnedStrategy learned =
       learning::learnStrategy(demos, keyframes, options.learning);

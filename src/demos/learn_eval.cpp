@@ -33,6 +33,7 @@ struct Context {
   const robot::RobotModel& robot;
   const learning::SegmenterModel& segmenter;
   const LearnEvalOptions& options;
+  learning::LearningOptions learning;  ///< the options', frames on the plan scene's objects
   const LearnEvalCallback& progress;
   Clock::time_point began;
 
@@ -352,7 +353,7 @@ LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration
             .keyframes;
   }
   learning::LearnedStrategy learned =
-      learning::learnStrategy(withheld, keyframes, context.options.learning);
+      learning::learnStrategy(withheld, keyframes, context.learning);
   row.learning_s = secondsSince(began);
   row.learned = std::move(learned.strategy);
   row.nodes = static_cast<int>(row.learned.nodes.size());
@@ -408,7 +409,10 @@ LearnEvalResult evaluateLearning(const strategy::StrategyGraph& truth,
                                  const LearnEvalOptions& options,
                                  const LearnEvalCallback& progress) {
   checkLearnEvalOptions(options);
-  const Context context{truth, robot, segmenter, options, progress, Clock::now()};
+  learning::LearningOptions learning = options.learning;
+  for (const robot::SceneObject& object : plan_scene.objects)
+    learning.target_objects.push_back(object.name);
+  const Context context{truth, robot, segmenter, options, learning, progress, Clock::now()};
   const int most = *std::max_element(options.train_counts.begin(), options.train_counts.end());
   DemoGenOptions generator = options.generator;
   generator.count = most + options.held_out;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <fmt/format.h>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <tuple>
@@ -34,6 +34,11 @@ constexpr double kEndTolerance = 1e-6;
 /// Samples first..last (inclusive) of each demonstration.
 using SampleRanges = std::vector<std::pair<std::size_t, std::size_t>>;
 
+/// What a reference frame is to rank: the world; a feature or a moving body (the frames a task
+/// is about: preferred, it transfers); a fixed object without a feature named (an obstacle: a
+/// new scene need not have it, so it must fit clearly better than the world).
+enum class FrameKind { kWorld, kNamed, kObstacle };
+
 /// A candidate constraint: what, in which frame, with which region type.
 struct Candidate {
   CandidateObject object;
@@ -41,10 +46,7 @@ struct Candidate {
   RegionType type = RegionType::kBox;
   std::string body;        ///< the rigid body carrying the object
   std::string frame_body;  ///< the rigid body carrying the frame ("world" for the world)
-  /// Whether the frame takes the object-frame preference (rank): a feature, or a moving body;
-  /// not the world, nor a fixed object without a feature named (an obstacle: it must win by
-  /// its region alone, and a new scene need not have it).
-  bool preferred_frame = false;
+  FrameKind frame_kind = FrameKind::kWorld;  ///< how rank treats the frame
 };
 
 /// A fitted, informative candidate.
@@ -124,7 +126,8 @@ bool turnsLike(const Demonstration& demo, const std::string& entity,
 
 /// Every scene object and feature, moving or standing still, and every free hand TCP that moves
 /// (a hand that only waits turns a frame's axes anywhere and says nothing), as a reference
-/// frame: per rigid body its object's features (name order), then the object, each
+/// frame (of the scene objects only those of LearningOptions::target_objects, when given):
+/// per rigid body its object's features (name order), then the object, each
 /// only when it is turned unlike the ones before (a feature offset only in position gives the
 /// same regions as its object); a TCP that holds an object is left to the object's frames.
 /// World last, for the tie-breaking of the file comment.
@@ -134,7 +137,10 @@ std::vector<std::string> referenceFrames(const Demonstration& demo,
   const auto take = [&](const std::string& entity) {
     if (!turnsLike(demo, entity, frames)) frames.push_back(entity);
   };
+  const std::vector<std::string>& target = options.target_objects;
   for (const robot::SceneObject& object : demo.scene.objects) {
+    if (!target.empty() && std::find(target.begin(), target.end(), object.name) == target.end())
+      continue;  // the scene it will be planned in lacks it
     for (const auto& [feature, offset] : object.features) take(object.name + "." + feature);
     take(object.name);
   }
@@ -188,19 +194,19 @@ bool fitsNodes(const Candidate& c) {
   return c.object.quantity != Quantity::kPosition || c.type != RegionType::kCone;
 }
 
-/// Whether `frame` takes the object-frame preference (Candidate::preferred_frame).
-bool isPreferredFrame(const Demonstration& demo, const std::string& frame,
-                      const LearningOptions& options) {
-  if (frame == "world") return false;
-  return frame.find('.') != std::string::npos || !isFixedObject(demo, frame, options);
+FrameKind frameKind(const Demonstration& demo, const std::string& frame,
+                    const LearningOptions& options) {
+  if (frame == "world") return FrameKind::kWorld;
+  const bool obstacle = frame.find('.') == std::string::npos && isFixedObject(demo, frame, options);
+  return obstacle ? FrameKind::kObstacle : FrameKind::kNamed;
 }
 
 void addCandidates(std::vector<Candidate>& out, const CandidateObject& object,
                    const std::string& frame, const std::string& body, const std::string& frame_body,
                    const Demonstration& demo, const LearningOptions& options) {
-  const bool preferred = isPreferredFrame(demo, frame, options);
+  const FrameKind kind = frameKind(demo, frame, options);
   for (const RegionType type : typesOf(object.quantity, options)) {
-    out.push_back({object, frame, type, body, frame_body, preferred});
+    out.push_back({object, frame, type, body, frame_body, kind});
   }
 }
 
@@ -316,6 +322,7 @@ double recordedWorkspaceVolume(const std::vector<Demonstration>& demos, double m
   return (box.sizes().array() + 2 * margin).prod();
 }
 
+/// The mean norm of the values (0 for none).
 double meanNorm(const std::vector<Eigen::VectorXd>& values) {
   double sum = 0;
   for (const Eigen::VectorXd& v : values) sum += v.norm();
@@ -383,24 +390,32 @@ constexpr double kReach_m = 1.0;
 /// The order of kept candidates, smallest first: log(V / W), less log(1.1) for a direction in
 /// the world frame (gravity) and again for axis_z (a cylinder's axis: the one "upright" speaks
 /// of), less log(2) for anything else in an object frame (it transfers to other scenes: where
-/// the demonstrations cannot tell, as one demonstration cannot, the object frame wins; only a
-/// preferred frame, Candidate::preferred_frame: a bare obstacle wins by its region alone) and
-/// again for the position of a feature (the point a task is about: a bottle's opening, not its
+/// the demonstrations cannot tell, as one demonstration cannot, the object frame wins; a
+/// FrameKind::kNamed frame: an obstacle's frame instead counts as twice its V / W, so that
+/// it wins only when it fits clearly better than the world) and again for the position of a
+/// feature (the point a task is about: a bottle's opening, not its
 /// centre). A position's object-frame preference fades with its distance d from the frame's
 /// origin, log(2) - log(1 + d / kReach_m) (never below 0), so that among frames that fit alike
-/// the nearest object wins (the cup poured into, not the table under it). So one region in two
-/// frames of one rotation, or regions a hair of motion apart, go the preferred way.
+/// the nearest object wins (the cup poured into, not the table under it). A round position
+/// region (sphere, cylinder) counts as 10% off V / W against a box: a box reaches out at its
+/// corners, where no demonstration went. So one region in two frames of one rotation, or
+/// regions a hair of motion apart, go the preferred way.
 double rank(const Scored& s) {
   const bool world = s.candidate->frame == "world";
   const double nearness = std::max(0.0, std::log(2.0) - std::log1p(s.distance / kReach_m));
-  const double preference = isDirectionCone(*s.candidate)
-                                ? (world ? std::log(1.1) : 0.0)
-                                : (s.candidate->preferred_frame ? nearness : 0.0);
+  const FrameKind kind = s.candidate->frame_kind;
+  const double object_preference = kind == FrameKind::kNamed      ? nearness
+                                   : kind == FrameKind::kObstacle ? -std::log(2.0)
+                                                                  : 0.0;
+  const double preference =
+      isDirectionCone(*s.candidate) ? (world ? std::log(1.1) : 0.0) : object_preference;
   const double upright = s.candidate->object.quantity == Quantity::kAxisZ ? std::log(1.1) : 0.0;
-  const bool feature_position = s.candidate->object.quantity == Quantity::kPosition &&
-                                s.candidate->object.object.find('.') != std::string::npos;
+  const bool position = s.candidate->object.quantity == Quantity::kPosition;
+  const bool feature_position = position && s.candidate->object.object.find('.') != std::string::npos;
+  const bool round = position && (s.candidate->type == RegionType::kCylinder ||
+                                  s.candidate->type == RegionType::kSphere);
   return std::log(std::max(s.workspace_ratio, 1e-300)) - preference - upright -
-         (feature_position ? std::log(2.0) : 0.0);
+         (feature_position ? std::log(2.0) : 0.0) - (round ? std::log(1.1) : 0.0);
 }
 
 /// The world direction of a cone's axis at the first sample.
@@ -437,7 +452,7 @@ std::vector<Scored> keepInformative(const Demonstration& demo, std::vector<Score
   std::stable_sort(scored.begin(), scored.end(),
                    [](const Scored& a, const Scored& b) { return rank(a) < rank(b); });
   std::vector<Scored> kept;
-  for (Scored& s : scored) {
+  for (const Scored& s : scored) {
     if (static_cast<int>(kept.size()) >= limit) break;
     if (ringOfAnUprightBody(demo, s, scored)) continue;
     const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const Scored& k) {
@@ -447,7 +462,7 @@ std::vector<Scored> keepInformative(const Demonstration& demo, std::vector<Score
       return k.candidate->body == s.candidate->body && axisIndex(k.candidate->object.quantity);
     });
     const bool axis = axisIndex(s.candidate->object.quantity).has_value();
-    if (!duplicate && !(axis && axes >= max_axes_per_body)) kept.push_back(std::move(s));
+    if (!duplicate && !(axis && axes >= max_axes_per_body)) kept.push_back(s);
   }
   return kept;
 }

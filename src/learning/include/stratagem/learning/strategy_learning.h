@@ -20,7 +20,8 @@
 ///   and every free hand TCP that moves in the first demonstration: per rigid body its object's features (name order), then the
 ///   object, each only when turned unlike the ones before (an offset in position alone gives
 ///   the same regions); a TCP holding an object is left to the object's frames. Each frame is
-///   resolved in each demonstration at its own pose there, recorded or from the scene. Fixed
+///   resolved in each demonstration at its own pose there, recorded or from the scene. With
+///   LearningOptions::target_objects, only the objects of the scene it will be planned in. Fixed
 ///   objects are never constrained themselves (nothing moves them). Joints are in the world
 ///   frame only, forces in every frame;
 /// - left out: a hand TCP that holds an object (the object's values say the same and
@@ -58,12 +59,15 @@
 /// Preferences (kFrameRule, stated in the report): for directions the world frame (gravity:
 /// "upright") and axis_z (a cylinder's axis) each count as 10% off V / W; for the rest an
 /// object frame — a feature (the frames a scene names for tasks: a cup's opening) or a moving
-/// body, not a bare fixed obstacle, which must win by its region alone and which a new scene
-/// need not have — counts as up to half of V / W (it transfers to other scenes; one
+/// body — counts as up to half of V / W (it transfers to other scenes; one
 /// demonstration cannot tell a still cup's frame from the world), less with the distance d of a position
 /// from the frame's origin (a factor 2 / (1 + d / 1 m), at least 1: among frames that fit
 /// alike the nearest object wins), and a feature's position counts as half (the point a task
-/// is about: an opening, not a centre). Where the object moved between demonstrations, its
+/// is about: an opening, not a centre). The frame of a fixed object with no feature named (an
+/// obstacle: a new scene need not have it) counts as twice V / W: it must fit clearly better
+/// than the world. A round position region (sphere, cylinder) counts as 10% off V / W against a
+/// box, whose corners reach where no demonstration went. Where the object moved between
+/// demonstrations, its
 /// frame's region is the smaller one by far. Each kept constraint in an object frame is
 /// reported with the best world-frame alternative and why it lost.
 /// So one region in two frames of one rotation, or regions a hair of motion apart, go the
@@ -137,6 +141,9 @@ struct LearningOptions {
   double duration_margin = 0.15;          ///< relative widening of the duration upper bounds, >= 0
   /// Growth of a region learned from one demonstration, which shows no spread (m, m/s, N, rad)
   double prior_growth = 0.01;
+  /// When not empty, the scene objects frames may be on: the objects of the scene the strategy
+  /// will be planned in (an obstacle of the demonstrations that it lacks is no frame there).
+  std::vector<std::string> target_objects;
   double prior_growth_deg = 5.0;  ///< and of its cone half angles, degrees, in [0, 180]
   bool grow = true;               ///< grow kept regions by the demonstrations' spread
   /// Share of a left-out demonstration's values the others' region is grown to hold, (0, 1]
@@ -183,9 +190,10 @@ inline constexpr const char* kFrameRule =
     "Every scene object and feature (standing or moving) and every free hand is a candidate "
     "frame, with the world. Per body and quantity the region of least V/W is kept; directions "
     "prefer the world (gravity) by 10%; every other quantity prefers a feature's frame or a "
-    "moving body's by up to 2x, less with the distance from it (log 2 - log(1 + d / 1 m)); a "
-    "bare fixed obstacle gets no preference. Where world and object fit alike the object wins; "
-    "where the object moved between demonstrations its region is the smaller one.";
+    "moving body's by up to 2x, less with the distance from it (log 2 - log(1 + d / 1 m)); the "
+    "frame of a fixed object without features (an obstacle a new scene need not have) must be "
+    "2x smaller than the world's. Where world and object fit alike the object wins; where the "
+    "object moved between demonstrations its region is the smaller one.";
 
 /// What learning found on one arc (or, with from == to, one node).
 struct ArcReport {
