@@ -106,8 +106,7 @@ int runLearn(LearnOptions options) {
   if (!options.learning.scene.empty()) {
     options.learning.scene = std::filesystem::absolute(options.learning.scene);
     // Frames only on what the scene it will be planned in has.
-    for (const robot::SceneObject& object : robot::loadScene(options.learning.scene).objects)
-      options.learning.target_objects.push_back(object.name);
+    options.learning.target_frames = learning::targetFrames(robot::loadScene(options.learning.scene));
   }
   const learning::LearnedStrategy learned =
       learning::learnStrategy(demos, keyframes, options.learning);

@@ -33,7 +33,7 @@ struct Context {
   const robot::RobotModel& robot;
   const learning::SegmenterModel& segmenter;
   const LearnEvalOptions& options;
-  learning::LearningOptions learning;  ///< the options', frames on the plan scene's objects
+  learning::LearningOptions learning;  ///< the options', frames on the plan scene's objects only
   const LearnEvalCallback& progress;
   Clock::time_point began;
 
@@ -410,8 +410,7 @@ LearnEvalResult evaluateLearning(const strategy::StrategyGraph& truth,
                                  const LearnEvalCallback& progress) {
   checkLearnEvalOptions(options);
   learning::LearningOptions learning = options.learning;
-  for (const robot::SceneObject& object : plan_scene.objects)
-    learning.target_objects.push_back(object.name);
+  learning.target_frames = learning::targetFrames(plan_scene);
   const Context context{truth, robot, segmenter, options, learning, progress, Clock::now()};
   const int most = *std::max_element(options.train_counts.begin(), options.train_counts.end());
   DemoGenOptions generator = options.generator;

@@ -126,7 +126,8 @@ bool turnsLike(const Demonstration& demo, const std::string& entity,
 
 /// Every scene object and feature, moving or standing still, and every free hand TCP that moves
 /// (a hand that only waits turns a frame's axes anywhere and says nothing), as a reference
-/// frame (of the scene objects only those of LearningOptions::target_objects, when given):
+/// frame (of the scene objects and features only those of LearningOptions::target_frames, when
+/// given):
 /// per rigid body its object's features (name order), then the object, each
 /// only when it is turned unlike the ones before (a feature offset only in position gives the
 /// same regions as its object); a TCP that holds an object is left to the object's frames.
@@ -137,12 +138,15 @@ std::vector<std::string> referenceFrames(const Demonstration& demo,
   const auto take = [&](const std::string& entity) {
     if (!turnsLike(demo, entity, frames)) frames.push_back(entity);
   };
-  const std::vector<std::string>& target = options.target_objects;
+  const std::vector<std::string>& target = options.target_frames;
+  const auto takeListed = [&](const std::string& entity) {
+    // Not one the scene it will be planned in lacks.
+    if (target.empty() || std::find(target.begin(), target.end(), entity) != target.end())
+      take(entity);
+  };
   for (const robot::SceneObject& object : demo.scene.objects) {
-    if (!target.empty() && std::find(target.begin(), target.end(), object.name) == target.end())
-      continue;  // the scene it will be planned in lacks it
-    for (const auto& [feature, offset] : object.features) take(object.name + "." + feature);
-    take(object.name);
+    for (const auto& [feature, offset] : object.features) takeListed(object.name + "." + feature);
+    takeListed(object.name);
   }
   for (const std::string& entity : poseEntities(demo)) {
     const bool hand = !demo.scene.findObject(entity.substr(0, entity.find('.')));
@@ -210,6 +214,24 @@ void addCandidates(std::vector<Candidate>& out, const CandidateObject& object,
   }
 }
 
+/// Whether the entity belongs to an object round about its own z axis: a cylinder or sphere
+/// whose shape and features all lie on that axis. Such an object's x and y axes are no property
+/// of it (it looks the same turned about z: a bottle grasped at another turn), so they are no
+/// candidates; its z axis is.
+bool isRoundAboutZ(const Demonstration& demo, const std::string& entity) {
+  const robot::SceneObject* object = demo.scene.findObject(entity.substr(0, entity.find('.')));
+  if (!object) return false;
+  const auto onAxis = [](const Eigen::Isometry3d& pose) {
+    return pose.translation().head<2>().norm() < 1e-9 &&
+           pose.linear().col(2).isApprox(Eigen::Vector3d::UnitZ(), 1e-9);
+  };
+  using Kind = robot::CollisionShape::Kind;
+  const bool round = object->shape.kind == Kind::kCylinder || object->shape.kind == Kind::kSphere;
+  return round && onAxis(object->shape.origin) &&
+         std::all_of(object->features.begin(), object->features.end(),
+                     [&](const auto& feature) { return onAxis(feature.second); });
+}
+
 /// Every candidate of the file comment, frames outer (world last), then objects.
 std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
                                      const LearningOptions& options) {
@@ -225,8 +247,10 @@ std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
           !varies(demos, entity, frame, options)) {
         continue;
       }
+      const bool round = isRoundAboutZ(demo, entity);
       for (const Quantity quantity : kPoseQuantities) {
         if (quantity == Quantity::kVelocity && !options.velocity) continue;
+        if (round && (quantity == Quantity::kAxisX || quantity == Quantity::kAxisY)) continue;
         addCandidates(out, {entity, quantity}, frame, body, frame_body, demo, options);
       }
     }
@@ -882,6 +906,16 @@ nlohmann::json arcJson(const ArcReport& arc) {
 }
 
 }  // namespace
+
+std::vector<std::string> targetFrames(const robot::Scene& scene) {
+  std::vector<std::string> frames;
+  for (const robot::SceneObject& object : scene.objects) {
+    frames.push_back(object.name);
+    for (const auto& [feature, offset] : object.features)
+      frames.push_back(object.name + "." + feature);
+  }
+  return frames;
+}
 
 std::string learnReportJson(const LearnReport& report) {
   nlohmann::json demos = nlohmann::json::array();

@@ -12,7 +12,9 @@
 ///   a fixed scene object (not held, and without pose channels or staying within the still
 ///   thresholds in the demonstration) — with position (box, sphere, cylinder;
 ///   solid cones only with LearningOptions::position_cones: near its apex a cone is a sliver
-///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone) and velocity
+///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone; not x and y of
+///   an object round about its z axis, a cylinder or sphere with its features on that axis:
+///   it looks the same turned about z, as a bottle grasped at another turn) and velocity
 ///   (box, sphere, cylinder, cone; unless LearningOptions::velocity is off); every hand G<n>
 ///   with joints (box); every sensor F<n> with force (every type);
 /// - frames: world and every scene object and feature, moving or standing still (a cup standing
@@ -21,7 +23,8 @@
 ///   object, each only when turned unlike the ones before (an offset in position alone gives
 ///   the same regions); a TCP holding an object is left to the object's frames. Each frame is
 ///   resolved in each demonstration at its own pose there, recorded or from the scene. With
-///   LearningOptions::target_objects, only the objects of the scene it will be planned in. Fixed
+///   LearningOptions::target_frames, only the objects and features of the scene it will be
+///   planned in. Fixed
 ///   objects are never constrained themselves (nothing moves them). Joints are in the world
 ///   frame only, forces in every frame;
 /// - left out: a hand TCP that holds an object (the object's values say the same and
@@ -141,9 +144,10 @@ struct LearningOptions {
   double duration_margin = 0.15;          ///< relative widening of the duration upper bounds, >= 0
   /// Growth of a region learned from one demonstration, which shows no spread (m, m/s, N, rad)
   double prior_growth = 0.01;
-  /// When not empty, the scene objects frames may be on: the objects of the scene the strategy
-  /// will be planned in (an obstacle of the demonstrations that it lacks is no frame there).
-  std::vector<std::string> target_objects;
+  /// When not empty, the scene objects and features (`Cup`, `Cup.opening`) that may be frames:
+  /// those of the scene the strategy will be planned in (targetFrames), since an obstacle or
+  /// feature of the demonstrations that it lacks is no frame there.
+  std::vector<std::string> target_frames;
   double prior_growth_deg = 5.0;  ///< and of its cone half angles, degrees, in [0, 180]
   bool grow = true;               ///< grow kept regions by the demonstrations' spread
   /// Share of a left-out demonstration's values the others' region is grown to hold, (0, 1]
@@ -228,6 +232,10 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
                               const std::vector<std::vector<double>>& keyframes,
                               const LearningOptions& options = {},
                               const Termination& termination = {});
+
+/// Every object and feature of `scene` (`Cup`, `Cup.opening`, ...): LearningOptions::target_frames
+/// for a strategy that will be planned in it.
+std::vector<std::string> targetFrames(const robot::Scene& scene);
 
 /// The learning report as JSON (FORMATS.md "Learning report", format
 /// `stratagem.learn-report/1`), with the optional extras `nodes`, `constraints` per arc and
