@@ -85,7 +85,8 @@ void addPlacementChoices(CLI::App* cmd, demos::DemoGenOptions& generator) {
                   "Most a fixed object moves in x and y, m")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--yaw", generator.placement_yaw_deg, "Most a fixed object turns about z, degrees")
+  cmd->add_option("--yaw", generator.placement_yaw_deg,
+                  "Most a fixed object turns about z, degrees")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--task-area", generator.task_area_m,

@@ -16,8 +16,8 @@
 #include "stratagem/learning/alignment.h"
 #include "stratagem/learning/demonstration.h"
 #include "stratagem/learning/segmenter.h"
-#include "stratagem/robot/scene.h"
 #include "stratagem/learning/strategy_learning.h"
+#include "stratagem/robot/scene.h"
 #include "stratagem/strategy/strategy_io.h"
 
 namespace stratagem::cli {
@@ -106,7 +106,8 @@ int runLearn(LearnOptions options) {
   if (!options.learning.scene.empty()) {
     options.learning.scene = std::filesystem::absolute(options.learning.scene);
     // Frames only on what the scene it will be planned in has.
-    options.learning.target_frames = learning::targetFrames(robot::loadScene(options.learning.scene));
+    options.learning.target_frames =
+        learning::targetFrames(robot::loadScene(options.learning.scene));
   }
   const learning::LearnedStrategy learned =
       learning::learnStrategy(demos, keyframes, options.learning);

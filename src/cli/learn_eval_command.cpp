@@ -242,7 +242,8 @@ RegisteredCommand addLearnEval(CLI::App& app) {
   cmd->footer(
       "Generates max(--train) + --held-out demonstrations of TRUE_STRATEGY in --scene (as\n"
       "demo-gen does, with --jitter, --yaw, --task-area and --grasp-yaw; the new scenes are\n"
-      "placed with the last two as well), then for each training count n: aligns the first n with the segmenter\n"
+      "placed with the last two as well), then for each training count n: aligns the first n with "
+      "the segmenter\n"
       "(their keyframes withheld), learns a strategy, and scores it: keyframe F1 within\n"
       "--margin and the mean timing error of the matched node times; per true constraint the\n"
       "Monte Carlo IoU and volume ratio of the learned constraint of the same object and\n"
@@ -300,7 +301,8 @@ RegisteredCommand addLearnEval(CLI::App& app) {
   cmd->add_flag("--true-keyframes", e.true_keyframes,
                 "Learn from the true keyframes (bypass the segmenter: constraint learning alone)");
   addLearningChoices(cmd, e.learning, e.alignment);
-  addPlacementChoices(cmd, e.generator);  // the demonstrations' (task area, grasp yaw: new scenes' too)
+  addPlacementChoices(cmd,
+                      e.generator);  // the demonstrations' (task area, grasp yaw: new scenes' too)
   cmd->add_option("--json", options->json, "Write stratagem.learn-eval/1 JSON here");
   addPlannerParameters(cmd, e.parameters);
   cmd->add_option("--package-path", options->package_paths,

@@ -123,9 +123,9 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
     }
     Rng rng(demoSeed(options.seed, index, attempt));
     const std::uint64_t planner_seed = rng.next();
-    robot::Scene placed = placedScene(turnedGrasps(scene, options.grasp_yaw_deg, rng),
-                                      options.placement_jitter_m, rng, options.placement_yaw_deg,
-                                      &robot, area);
+    robot::Scene placed =
+        placedScene(turnedGrasps(scene, options.grasp_yaw_deg, rng), options.placement_jitter_m,
+                    rng, options.placement_yaw_deg, &robot, area);
     const auto best = shortestPlan(robot, placed, narrowed, options, planner_seed, rng);
     if (!best) continue;
     GeneratedDemonstration made;

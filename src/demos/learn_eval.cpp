@@ -376,8 +376,7 @@ std::vector<robot::Scene> newScenes(const strategy::StrategyGraph& truth,
   std::vector<robot::Scene> scenes;
   for (int s = 0; s < options.new_scenes; ++s)
     scenes.push_back(placedScene(turnedGrasps(plan_scene, options.generator.grasp_yaw_deg, rng),
-                                 options.scene_jitter_m, rng, options.scene_yaw_deg, &robot,
-                                 area));
+                                 options.scene_jitter_m, rng, options.scene_yaw_deg, &robot, area));
   return scenes;
 }
 

@@ -129,8 +129,8 @@ robot::Scene placedScene(const robot::Scene& scene, double jitter_m, Rng& rng, d
   for (std::size_t i = 0; i < placed.objects.size(); ++i) {
     if (!isFixed(placed.objects[i]) || is_support[i]) continue;
     const Eigen::Isometry3d before = placed.objects[i].pose;
-    const bool task = std::find(area.objects.begin(), area.objects.end(),
-                                scene.objects[i].name) != area.objects.end();
+    const bool task = std::find(area.objects.begin(), area.objects.end(), scene.objects[i].name) !=
+                      area.objects.end();
     const double reach = task ? area.half_width_m : jitter_m;
     bool kept = false;
     for (int draw = 0; draw < kDrawsPerObject && !kept; ++draw) {

@@ -364,8 +364,9 @@ void placeAndRefine(const std::vector<Candidates>& all, const std::vector<Demons
   consensus.phase_sigma = options.phase_sigma;
   const bool several = demos.size() > 1;
   if (several && options.phase_sigma > 0)
-    refine(all, demos, options, alignment.nodes, kPhaseRounds, placements, consensus,
-           [&](const std::vector<Placement>& p, Consensus& c) { c.phases = consensusPhases(all, p); });
+    refine(
+        all, demos, options, alignment.nodes, kPhaseRounds, placements, consensus,
+        [&](const std::vector<Placement>& p, Consensus& c) { c.phases = consensusPhases(all, p); });
   alignment.refinements =
       refine(all, demos, options, alignment.nodes, several ? options.max_refinements : 0,
              placements, consensus, [&](const std::vector<Placement>& p, Consensus& c) {

@@ -146,7 +146,8 @@ std::vector<double> leaveOneOutGrowth(const strategy::DomainConstraint& constrai
       for (std::size_t j = 0; j < demos.size(); ++j)
         if (j != d) others = std::max(others, extremes[j][b]);
       excess.clear();
-      for (const std::vector<double>& c : coordinates[d]) excess.push_back(std::max(0.0, c[b] - others));
+      for (const std::vector<double>& c : coordinates[d])
+        excess.push_back(std::max(0.0, c[b] - others));
       growth[b] += quantile(excess, share) / static_cast<double>(demos.size());
     }
   }
@@ -182,9 +183,8 @@ strategy::Region inflated(strategy::Region region, Quantity quantity,
 }
 
 double regionVolume(const strategy::DomainConstraint& constraint) {
-  const int dimension = constraint.quantity == Quantity::kJoints
-                            ? static_cast<int>(constraint.region.min.size())
-                            : 3;
+  const int dimension =
+      constraint.quantity == Quantity::kJoints ? static_cast<int>(constraint.region.min.size()) : 3;
   const auto region =
       constraints::makeRegion(regionSpecOf(constraint.region), constraint.quantity, dimension);
   return region->isBounded() ? region->volume() : inf();

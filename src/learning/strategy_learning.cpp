@@ -1,8 +1,8 @@
 #include "stratagem/learning/strategy_learning.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -118,8 +118,7 @@ bool turnsLike(const Demonstration& demo, const std::string& entity,
   const Eigen::Matrix3d rotation = framePose(demo, entity, 0).linear();
   return std::any_of(frames.begin(), frames.end(), [&](const std::string& frame) {
     return frameBodyOf(demo, frame) == frameBodyOf(demo, entity) &&
-           (framePose(demo, frame, 0).linear().transpose() * rotation -
-            Eigen::Matrix3d::Identity())
+           (framePose(demo, frame, 0).linear().transpose() * rotation - Eigen::Matrix3d::Identity())
                    .norm() < 1e-9;
   });
 }
@@ -435,7 +434,8 @@ double rank(const Scored& s) {
       isDirectionCone(*s.candidate) ? (world ? std::log(1.1) : 0.0) : object_preference;
   const double upright = s.candidate->object.quantity == Quantity::kAxisZ ? std::log(1.1) : 0.0;
   const bool position = s.candidate->object.quantity == Quantity::kPosition;
-  const bool feature_position = position && s.candidate->object.object.find('.') != std::string::npos;
+  const bool feature_position =
+      position && s.candidate->object.object.find('.') != std::string::npos;
   const bool round = position && (s.candidate->type == RegionType::kCylinder ||
                                   s.candidate->type == RegionType::kSphere);
   return std::log(std::max(s.workspace_ratio, 1e-300)) - preference - upright -
@@ -444,9 +444,10 @@ double rank(const Scored& s) {
 
 /// The world direction of a cone's axis at the first sample.
 Eigen::Vector3d coneAxis(const Demonstration& demo, const Scored& s) {
-  const Eigen::Matrix3d frame = s.candidate->frame == "world"
-                                    ? Eigen::Matrix3d::Identity()
-                                    : Eigen::Matrix3d(framePose(demo, s.candidate->frame, 0).linear());
+  const Eigen::Matrix3d frame =
+      s.candidate->frame == "world"
+          ? Eigen::Matrix3d::Identity()
+          : Eigen::Matrix3d(framePose(demo, s.candidate->frame, 0).linear());
   return frame * s.fit.region.offset.toIsometry().linear().col(2);
 }
 
@@ -469,8 +470,8 @@ bool ringOfAnUprightBody(const Demonstration& demo, const Scored& s,
   });
 }
 
-/// The informative ones, smallest V / W first, one per key, no ring of an upright body, at most max_axes_per_body axes of
-/// a body (two fix its rotation), at most `limit`.
+/// The informative ones, smallest V / W first, one per key, no ring of an upright body, at most
+/// max_axes_per_body axes of a body (two fix its rotation), at most `limit`.
 std::vector<Scored> keepInformative(const Demonstration& demo, std::vector<Scored> scored,
                                     int limit, int max_axes_per_body) {
   std::stable_sort(scored.begin(), scored.end(),
@@ -514,13 +515,21 @@ bool isChange(const Learner& learner, const Scored& s, const SampleRanges& previ
 struct Span {
   SampleRanges ranges;                   ///< per demonstration
   std::optional<SampleRanges> previous;  ///< a node's: the previous node's samples
+  bool from_start = false;               ///< an arc from the start node
 };
+
+/// Whether an arc from the start node takes the candidate: directions only. The start is
+/// wherever the robot stands; a region that the path from one start passes through (a position
+/// or velocity tube) need not hold another start, where it would forbid every plan.
+bool fitsFromStart(const Candidate& c) {
+  return isDirectionCone(c) && c.object.quantity != Quantity::kVelocity;
+}
 
 /// The values of `c` on demonstration d's range.
 std::vector<Eigen::VectorXd> demoValues(const Learner& learner, const Candidate& c,
                                         const SampleRanges& ranges, std::size_t d) {
-  return constrainedValues(learner.demos[d], c.object, c.frame, ranges[d].first,
-                           ranges[d].second, learner.options.values);
+  return constrainedValues(learner.demos[d], c.object, c.frame, ranges[d].first, ranges[d].second,
+                           learner.options.values);
 }
 
 /// The growth of the kept region `s`, bound by bound: leaveOneOutGrowth of region_growth.h in
@@ -602,7 +611,7 @@ std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner, const
   std::vector<Scored> fitted_all;
   std::vector<Scored> scored;
   for (const Candidate& c : learner.candidates) {
-    if (node && !fitsNodes(c)) continue;
+    if ((node && !fitsNodes(c)) || (span.from_start && !fitsFromStart(c))) continue;
     if (std::find(still.begin(), still.end(), c.body) != still.end()) continue;
     ++report.candidates;
     Scored s = fitted(learner, c,
@@ -778,9 +787,8 @@ void checkOptions(const LearningOptions& o) {
                   o.still_distance >= 0 && o.still_angle_deg >= 0 &&
                   o.move_distance >= o.still_distance && o.move_angle_deg >= o.still_angle_deg &&
                   o.smoothing_half_window_s >= 0 && std::isfinite(o.smoothing_half_window_s) &&
-                  o.prior_growth >= 0 && std::isfinite(o.prior_growth) &&
-                  o.prior_growth_deg >= 0 && o.prior_growth_deg <= 180 &&
-                  o.growth_share > 0 && o.growth_share <= 1;
+                  o.prior_growth >= 0 && std::isfinite(o.prior_growth) && o.prior_growth_deg >= 0 &&
+                  o.prior_growth_deg <= 180 && o.growth_share > 0 && o.growth_share <= 1;
   if (!ok) throw UsageError("learnStrategy: options out of range");
 }
 
@@ -872,7 +880,7 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
   for (std::size_t k = 0; k + 1 < count; ++k) {
     strategy::Arc& arc = arcs[k];
     ArcReport& report = learned.report.arcs.emplace_back(ArcReport{arc.from, arc.to, 0, 0, {}});
-    arc.constraints = learnConstraints(learner, {segmentRanges(demos, keyframes, k), {}},
+    arc.constraints = learnConstraints(learner, {segmentRanges(demos, keyframes, k), {}, k == 0},
                                        heldStill(demos.front(), arc), report);
     graph.arcs.push_back(std::move(arc));
   }

@@ -11,10 +11,10 @@
 #include "pour_demonstrations.h"
 #include "standing_pour_demonstrations.h"
 #include "stratagem/learning/constrained_values.h"
+#include "stratagem/learning/demonstration.h"
 #include "stratagem/learning/learning_metrics.h"
 #include "stratagem/learning/smoothing.h"
 #include "stratagem/learning/strategy_learning.h"
-#include "stratagem/learning/demonstration.h"
 #include "stratagem/strategy/strategy_io.h"
 
 namespace stratagem::test {
@@ -126,12 +126,12 @@ TEST(LearnCliTest, TheShippedSegmenterFindsTheNodesOfDemonstrationsMadeElsewhere
 
 /// The share of the samples of arc `arc` (by the true keyframes) of `demos`, smoothed as
 /// learning smooths its own, on which `c` holds.
-double heldShare(const strategy::DomainConstraint& c, const std::vector<learning::Demonstration>& demos,
-                 std::size_t arc) {
+double heldShare(const strategy::DomainConstraint& c,
+                 const std::vector<learning::Demonstration>& demos, std::size_t arc) {
   int inside = 0, samples = 0;
   for (const learning::Demonstration& raw : demos) {
-    const learning::Demonstration demo = learning::smoothedDemonstration(
-        raw, learning::LearningOptions{}.smoothing_half_window_s);
+    const learning::Demonstration demo =
+        learning::smoothedDemonstration(raw, learning::LearningOptions{}.smoothing_half_window_s);
     const auto at = [&](double t) {
       return static_cast<std::size_t>(
           std::lower_bound(demo.times.begin(), demo.times.end(), t - 1e-9) - demo.times.begin());
@@ -192,7 +192,8 @@ TEST(LearnCliTest, AStandingCupMovedBetweenDemonstrationsGivesItsOwnFrame) {
       EXPECT_FALSE(c.object == "Bottle" &&
                    (c.quantity == Quantity::kAxisX || c.quantity == Quantity::kAxisY))
           << strategy::toShortString(c);
-      upright |= c.object == "Bottle" && c.quantity == Quantity::kAxisZ && c.region.frame == "world";
+      upright |=
+          c.object == "Bottle" && c.quantity == Quantity::kAxisZ && c.region.frame == "world";
     }
   EXPECT_TRUE(upright) << readText(strategy);
 }

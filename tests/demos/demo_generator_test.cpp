@@ -183,8 +183,8 @@ TEST(PlacedSceneTest, PlacesTheTaskObjectsAnywhereInTheirArea) {
     EXPECT_LE(shift.head<2>().cwiseAbs().maxCoeff(), 0.15 + 1e-12) << seed;
     EXPECT_EQ(shift.z(), 0) << seed;
     farthest = std::max(farthest, shift.head<2>().cwiseAbs().maxCoeff());
-    const Eigen::Vector3d vase =
-        placed.findObject("Vase")->pose.translation() - task.scene.findObject("Vase")->pose.translation();
+    const Eigen::Vector3d vase = placed.findObject("Vase")->pose.translation() -
+                                 task.scene.findObject("Vase")->pose.translation();
     EXPECT_LE(vase.head<2>().cwiseAbs().maxCoeff(), 0.02 + 1e-12) << seed;  // the jitter
   }
   EXPECT_GT(farthest, 0.05);  // beyond the jitter
@@ -206,7 +206,8 @@ TEST(PlacedSceneTest, TurnsHeldObjectsAboutTheirOwnAxis) {
   // Fixed objects keep their pose; no turn draws nothing.
   EXPECT_TRUE(turned.findObject("Cup")->pose.isApprox(task.scene.findObject("Cup")->pose, 0));
   Rng none(3);
-  EXPECT_TRUE(turnedGrasps(task.scene, 0, none).findObject("Bottle")->grasp.isApprox(before.grasp, 0));
+  EXPECT_TRUE(
+      turnedGrasps(task.scene, 0, none).findObject("Bottle")->grasp.isApprox(before.grasp, 0));
   EXPECT_THROW(turnedGrasps(task.scene, 190, none), UsageError);
 }
 

@@ -150,13 +150,16 @@ TEST(AlignmentTest, TheEvidenceRuleSumsOverTheDemonstrations) {
 TEST(AlignmentTest, SegmentDescriptorsPickTheTrueNodeOverTheExtraStop) {
   // By evidence alone the extra stop may replace a true node (it looks like one); the
   // segments' agreement with the other demonstrations puts it right.
-  const AlignmentOptions evidence_only;  // the default
+  // The common phase (the default) puts them right too.
+  AlignmentOptions evidence_only;
+  evidence_only.phase_sigma = 0;
   int wrong_by_evidence = 0;
   for (const std::uint64_t task : {11u, 12u, 13u, 14u, 15u}) {
     const std::vector<Demonstration> demos = taskDemonstrations(task);
     wrong_by_evidence +=
         !matchesTruth(alignDemonstrations(trainedModel(), demos, evidence_only), demos);
     EXPECT_TRUE(matchesTruth(alignDemonstrations(trainedModel(), demos, refined()), demos)) << task;
+    EXPECT_TRUE(matchesTruth(alignDemonstrations(trainedModel(), demos), demos)) << task;
   }
   EXPECT_GE(wrong_by_evidence, 1);
 }

@@ -39,7 +39,7 @@ TEST(RegionGrowthTest, MovesEachBoundByItsOwnGrowth) {
   EXPECT_EQ(grown.min, (std::vector<double>{-0.1, 0, -0.5}));
   EXPECT_EQ(grown.max, (std::vector<double>{1.2, 2, 3}));
   const strategy::Region wider = inflated(cylinder(), Quantity::kPosition, {0.02, 0, 0.05, 0.01});
-  EXPECT_DOUBLE_EQ(wider.radius.lo, 0.0);  // never below zero
+  EXPECT_DOUBLE_EQ(wider.radius.lo, 0.0);   // never below zero
   EXPECT_DOUBLE_EQ(wider.radius.hi, 0.03);  // the radius kept, the height grown
   EXPECT_DOUBLE_EQ(wider.z.lo, -0.03);
   EXPECT_DOUBLE_EQ(wider.z.hi, 0.31);

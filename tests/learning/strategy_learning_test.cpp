@@ -308,6 +308,46 @@ TEST(StrategyLearningTest, ReportsInTheLearnReportFormat) {
             learned.strategy.arcs[2].constraints.size());
 }
 
+TEST(StrategyLearningTest, FramesAreOnlyWhatThePlanSceneHas) {
+  // Without the cup's opening among the target frames, the opening above the cup is learned in
+  // another frame; targetFrames lists objects and features.
+  const Demos demos = pourDemos(2);
+  robot::Scene scene = demos.demos.front().scene;
+  std::vector<std::string> frames = targetFrames(scene);
+  EXPECT_NE(std::find(frames.begin(), frames.end(), "Cup.opening"), frames.end());
+  EXPECT_NE(std::find(frames.begin(), frames.end(), "Table"), frames.end());
+  frames.erase(std::find(frames.begin(), frames.end(), "Cup.opening"));
+  frames.erase(std::find(frames.begin(), frames.end(), "Cup"));
+  LearningOptions options;
+  options.target_frames = frames;
+  const LearnedStrategy learned = learnStrategy(demos.demos, demos.keyframes, options);
+  for (const auto& arc : learned.strategy.arcs)
+    for (const auto& c : arc.constraints)
+      EXPECT_EQ(c.region.frame.rfind("Cup", 0), std::string::npos) << strategy::toShortString(c);
+  for (const auto& node : learned.strategy.nodes)
+    for (const auto& c : node.constraints)
+      EXPECT_EQ(c.region.frame.rfind("Cup", 0), std::string::npos) << strategy::toShortString(c);
+}
+
+TEST(StrategyLearningTest, ReportsTheFrameRuleAndTheWorldAlternative) {
+  const Demos demos = pourDemos(3);
+  const LearnedStrategy learned = learnStrategy(demos.demos, demos.keyframes);
+  const nlohmann::json json = nlohmann::json::parse(learnReportJson(learned.report));
+  EXPECT_EQ(json["frame_rule"], kFrameRule);
+  // The opening in the cup opening's frame while tilting; the world's box lost, and why.
+  bool found = false;
+  for (const auto& kept : json["arcs"][2]["constraints"]) {
+    if (kept["constraint"].get<std::string>().find("@Cup.opening") == std::string::npos) continue;
+    found = true;
+    ASSERT_TRUE(kept.contains("world_alternative")) << kept.dump();
+    EXPECT_NE(kept["world_alternative"]["constraint"].get<std::string>().find("@world"),
+              std::string::npos);
+    EXPECT_FALSE(kept["world_alternative"]["refused"].get<std::string>().empty());
+    EXPECT_GE(kept["growth"].get<double>(), 0.0);
+  }
+  EXPECT_TRUE(found) << json["arcs"][2].dump(2);
+}
+
 TEST(StrategyLearningTest, RefusesKeyframesThatDoNotFit) {
   Demos demos = pourDemos(2);
   auto wrong = demos.keyframes;

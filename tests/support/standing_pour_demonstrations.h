@@ -72,11 +72,18 @@ inline Demonstration standingPourDemo(const std::string& name, const Eigen::Vect
 /// n (1 to 6) standing-cup pours of set 0 or 1 (other cup places, bottle starts and grasp
 /// turns), at other paces.
 inline std::vector<Demonstration> standingPourDemos(int n, int set = 0) {
-  const std::vector<Eigen::Vector3d> cups[] = {
-      {{0.45, -0.10, 0.80}, {0.62, 0.12, 0.80}, {0.50, 0.16, 0.80},
-       {0.66, -0.08, 0.80}, {0.55, 0.02, 0.80}, {0.42, 0.08, 0.80}},
-      {{0.58, -0.14, 0.80}, {0.47, 0.00, 0.80}, {0.64, 0.05, 0.80},
-       {0.52, -0.04, 0.80}, {0.44, 0.14, 0.80}, {0.60, 0.18, 0.80}}};
+  const std::vector<Eigen::Vector3d> cups[] = {{{0.45, -0.10, 0.80},
+                                                {0.62, 0.12, 0.80},
+                                                {0.50, 0.16, 0.80},
+                                                {0.66, -0.08, 0.80},
+                                                {0.55, 0.02, 0.80},
+                                                {0.42, 0.08, 0.80}},
+                                               {{0.58, -0.14, 0.80},
+                                                {0.47, 0.00, 0.80},
+                                                {0.64, 0.05, 0.80},
+                                                {0.52, -0.04, 0.80},
+                                                {0.44, 0.14, 0.80},
+                                                {0.60, 0.18, 0.80}}};
   const std::vector<double> turns[] = {{0.0, 1.2, -1.9, 2.8, 0.6, -1.0},
                                        {-2.5, 0.3, 1.7, -0.7, 2.2, -1.4}};
   if (n < 1 || n > 6 || set < 0 || set > 1)
@@ -85,11 +92,11 @@ inline std::vector<Demonstration> standingPourDemos(int n, int set = 0) {
   for (int d = 0; d < n; ++d) {
     const double pace = 1.0 + 0.12 * d + 0.05 * set;
     const Eigen::Vector3d bottle(0.32 + 0.02 * d, 0.38 - 0.015 * d, 1.0 + 0.01 * set);
-    demos.push_back(standingPourDemo("standing_" + std::to_string(set) + "_" + std::to_string(d + 1),
-                                     cups[set][static_cast<std::size_t>(d)], bottle,
-                                     turns[set][static_cast<std::size_t>(d)],
-                                     {2.5 * pace, 2 * pace, 2 * pace, 2.5 * pace},
-                                     static_cast<std::uint32_t>(10 * set + d + 1)));
+    demos.push_back(standingPourDemo(
+        "standing_" + std::to_string(set) + "_" + std::to_string(d + 1),
+        cups[set][static_cast<std::size_t>(d)], bottle, turns[set][static_cast<std::size_t>(d)],
+        {2.5 * pace, 2 * pace, 2 * pace, 2.5 * pace},
+        static_cast<std::uint32_t>(10 * set + d + 1)));
   }
   return demos;
 }

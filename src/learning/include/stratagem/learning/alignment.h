@@ -65,12 +65,12 @@ enum class NodeCountRule {
 struct AlignmentOptions {
   /// Threshold of the plain detections and the minimum separation of all nodes.
   KeyframeDetectionOptions detection;
-  std::optional<int> nodes;        ///< K (>= 2) for every demonstration; consensus if unset
+  std::optional<int> nodes;  ///< K (>= 2) for every demonstration; consensus if unset
   NodeCountRule node_count = NodeCountRule::kMajority;  ///< the consensus rule
   double descriptor_sigma = 0.05;  ///< sigma of the segment agreement term, > 0
   /// Sigma of the phase agreement term (step 3), a share of the demonstration's duration;
   /// >= 0, 0: no phase consensus.
-  double phase_sigma = 0.1;
+  double phase_sigma = 0.05;
   /// Rounds of step 4, >= 0; 0 (the default): evidence alone. The refinement puts right a
   /// demonstration with an extra stop among ones that agree, but path shares mislead it on
   /// paths that wander (planned ones, several metres of hand path for half a metre's move):

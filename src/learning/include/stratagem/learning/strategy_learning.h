@@ -19,14 +19,13 @@
 ///   with joints (box); every sensor F<n> with force (every type);
 /// - frames: world and every scene object and feature, moving or standing still (a cup standing
 ///   at a new place in each demonstration is where only its own frame keeps a region tight),
-///   and every free hand TCP that moves in the first demonstration: per rigid body its object's features (name order), then the
-///   object, each only when turned unlike the ones before (an offset in position alone gives
-///   the same regions); a TCP holding an object is left to the object's frames. Each frame is
-///   resolved in each demonstration at its own pose there, recorded or from the scene. With
-///   LearningOptions::target_frames, only the objects and features of the scene it will be
-///   planned in. Fixed
-///   objects are never constrained themselves (nothing moves them). Joints are in the world
-///   frame only, forces in every frame;
+///   and every free hand TCP that moves in the first demonstration: per rigid body its object's
+///   features (name order), then the object, each only when turned unlike the ones before (an
+///   offset in position alone gives the same regions); a TCP holding an object is left to the
+///   object's frames. Each frame is resolved in each demonstration at its own pose there, recorded
+///   or from the scene. With LearningOptions::target_frames, only the objects and features of the
+///   scene it will be planned in. Fixed objects are never constrained themselves (nothing moves
+///   them). Joints are in the world frame only, forces in every frame;
 /// - left out: a hand TCP that holds an object (the object's values say the same and
 ///   transfer to other grasps), an entity in a frame on its own rigid body, and an entity
 ///   whose pose in the
@@ -63,8 +62,8 @@
 /// "upright") and axis_z (a cylinder's axis) each count as 10% off V / W; for the rest an
 /// object frame — a feature (the frames a scene names for tasks: a cup's opening) or a moving
 /// body — counts as up to half of V / W (it transfers to other scenes; one
-/// demonstration cannot tell a still cup's frame from the world), less with the distance d of a position
-/// from the frame's origin (a factor 2 / (1 + d / 1 m), at least 1: among frames that fit
+/// demonstration cannot tell a still cup's frame from the world), less with the distance d of a
+/// position from the frame's origin (a factor 2 / (1 + d / 1 m), at least 1: among frames that fit
 /// alike the nearest object wins), and a feature's position counts as half (the point a task
 /// is about: an opening, not a centre). The frame of a fixed object with no feature named (an
 /// obstacle: a new scene need not have it) counts as twice V / W: it must fit clearly better
@@ -86,6 +85,10 @@
 /// cone angles) at every bound. The growth is halved (at most 6 times, then none) until the
 /// region is still what kept it: informative, or a node's change. Solid cones on positions and
 /// angle boxes keep their fit.
+///
+/// The arc from `start` keeps only direction cones (axes, forces): the start is wherever the
+/// robot stands, and a position or velocity tube through the path from one start need not hold
+/// at another, where it would forbid every plan (a cup held a few millimetres otherwise).
 ///
 /// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
 /// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg (one
@@ -152,11 +155,11 @@ struct LearningOptions {
   bool grow = true;               ///< grow kept regions by the demonstrations' spread
   /// Share of a left-out demonstration's values the others' region is grown to hold, (0, 1]
   double growth_share = 0.95;
-  double still_distance = 0.01;           ///< a TCP or pose moving less is still
-  double still_angle_deg = 5.0;           ///< a TCP, pose or joint turning less is still
-  double move_distance = 0.03;            ///< a TCP moving more moves
-  double move_angle_deg = 10.0;           ///< a TCP or joint turning more moves
-  ConstrainedValueOptions values;         ///< velocity window
+  double still_distance = 0.01;    ///< a TCP or pose moving less is still
+  double still_angle_deg = 5.0;    ///< a TCP, pose or joint turning less is still
+  double move_distance = 0.03;     ///< a TCP moving more moves
+  double move_angle_deg = 10.0;    ///< a TCP or joint turning more moves
+  ConstrainedValueOptions values;  ///< velocity window
   /// Half-window of the moving average that filters sensor noise out of every demonstration
   /// before any value is measured (smoothing.h), seconds, >= 0 (0: none).
   double smoothing_half_window_s = 0.1;
