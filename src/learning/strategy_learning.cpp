@@ -213,24 +213,6 @@ void addCandidates(std::vector<Candidate>& out, const CandidateObject& object,
   }
 }
 
-/// Whether the entity belongs to an object round about its own z axis: a cylinder or sphere
-/// whose shape and features all lie on that axis. Such an object's x and y axes are no property
-/// of it (it looks the same turned about z: a bottle grasped at another turn), so they are no
-/// candidates; its z axis is.
-bool isRoundAboutZ(const Demonstration& demo, const std::string& entity) {
-  const robot::SceneObject* object = demo.scene.findObject(entity.substr(0, entity.find('.')));
-  if (!object) return false;
-  const auto onAxis = [](const Eigen::Isometry3d& pose) {
-    return pose.translation().head<2>().norm() < 1e-9 &&
-           pose.linear().col(2).isApprox(Eigen::Vector3d::UnitZ(), 1e-9);
-  };
-  using Kind = robot::CollisionShape::Kind;
-  const bool round = object->shape.kind == Kind::kCylinder || object->shape.kind == Kind::kSphere;
-  return round && onAxis(object->shape.origin) &&
-         std::all_of(object->features.begin(), object->features.end(),
-                     [&](const auto& feature) { return onAxis(feature.second); });
-}
-
 /// Every candidate of the file comment, frames outer (world last), then objects.
 std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
                                      const LearningOptions& options) {
@@ -246,10 +228,8 @@ std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
           !varies(demos, entity, frame, options)) {
         continue;
       }
-      const bool round = isRoundAboutZ(demo, entity);
       for (const Quantity quantity : kPoseQuantities) {
         if (quantity == Quantity::kVelocity && !options.velocity) continue;
-        if (round && (quantity == Quantity::kAxisX || quantity == Quantity::kAxisY)) continue;
         addCandidates(out, {entity, quantity}, frame, body, frame_body, demo, options);
       }
     }

@@ -12,9 +12,7 @@
 ///   a fixed scene object (not held, and without pose channels or staying within the still
 ///   thresholds in the demonstration) — with position (box, sphere, cylinder;
 ///   solid cones only with LearningOptions::position_cones: near its apex a cone is a sliver
-///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone; not x and y of
-///   an object round about its z axis, a cylinder or sphere with its features on that axis:
-///   it looks the same turned about z, as a bottle grasped at another turn) and velocity
+///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone) and velocity
 ///   (box, sphere, cylinder, cone; unless LearningOptions::velocity is off); every hand G<n>
 ///   with joints (box); every sensor F<n> with force (every type);
 /// - frames: world and every scene object and feature, moving or standing still (a cup standing
