@@ -151,16 +151,35 @@ ConstraintMatch scoreConstraint(const strategy::DomainConstraint& truth,
   return match;
 }
 
-/// The learned node of each true node: by order when the counts agree; else the increasing
-/// assignment (start to start, end to end) that minimises the summed distance between each
+/// Per true node i > 0, whether it may share the learned node of true node i - 1: every true
+/// arc from node i - 1 to node i allows a duration of 0 (a settle where nothing moves is one
+/// pause to a segmenter), and there is such an arc.
+std::vector<bool> mayShare(const strategy::StrategyGraph& truth) {
+  std::vector<bool> share(truth.nodes.size(), false);
+  for (std::size_t i = 1; i < truth.nodes.size(); ++i) {
+    bool joined = false, zero = true;
+    for (const strategy::Arc& arc : truth.arcs)
+      if (arc.from == truth.nodes[i - 1].id && arc.to == truth.nodes[i].id) {
+        joined = true;
+        zero = zero && arc.duration.contains(0.0);
+      }
+    share[i] = joined && zero;
+  }
+  return share;
+}
+
+/// The learned node of each true node: by order when the counts agree; else the
+/// non-decreasing assignment (start to start, end to end; two consecutive true nodes on one
+/// learned node only where `share` allows) that minimises the summed distance between each
 /// true node's true time and its learned node's aligned time in the first training
-/// demonstration (dynamic programming). Empty when the times do not fit the nodes or there
-/// are fewer learned nodes than true ones.
-std::vector<int> nodeMap(std::size_t true_nodes, std::size_t learned_nodes,
+/// demonstration (dynamic programming). Empty when the times do not fit the nodes or no such
+/// assignment exists.
+std::vector<int> nodeMap(std::size_t learned_nodes, const std::vector<bool>& share,
                          const std::vector<double>& true_times,
                          const std::vector<double>& aligned_times) {
+  const std::size_t true_nodes = share.size();
   if (true_times.size() != true_nodes || aligned_times.size() != learned_nodes ||
-      learned_nodes < true_nodes || true_nodes < 2)
+      true_nodes < 2 || learned_nodes < 2)
     return {};
   std::vector<int> map(true_nodes);
   if (true_nodes == learned_nodes) {
@@ -173,12 +192,16 @@ std::vector<int> nodeMap(std::size_t true_nodes, std::size_t learned_nodes,
   std::vector<std::vector<std::size_t>> from(true_nodes, std::vector<std::size_t>(learned_nodes));
   best[0][0] = std::abs(aligned_times[0] - true_times[0]);
   for (std::size_t i = 1; i < true_nodes; ++i)
-    for (std::size_t j = i; j < learned_nodes; ++j)
-      for (std::size_t k = i - 1; k < j; ++k)
-        if (best[i - 1][k] + std::abs(aligned_times[j] - true_times[i]) < best[i][j]) {
-          best[i][j] = best[i - 1][k] + std::abs(aligned_times[j] - true_times[i]);
+    for (std::size_t j = 1; j < learned_nodes; ++j)
+      for (std::size_t k = 0; k <= j; ++k) {
+        if (k == j && !share[i]) continue;
+        const double cost = best[i - 1][k] + std::abs(aligned_times[j] - true_times[i]);
+        if (cost < best[i][j]) {
+          best[i][j] = cost;
           from[i][j] = k;
         }
+      }
+  if (best[true_nodes - 1][learned_nodes - 1] == inf) return {};
   std::size_t j = learned_nodes - 1;
   for (std::size_t i = true_nodes; i-- > 0;) {
     map[i] = static_cast<int>(j);
@@ -358,7 +381,7 @@ LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration
   row.learned = std::move(learned.strategy);
   row.nodes = static_cast<int>(row.learned.nodes.size());
   scoreKeyframes(truths, keyframes, context.options.keyframe_margin_s, row);
-  row.node_map = nodeMap(context.truth.nodes.size(), row.learned.nodes.size(),
+  row.node_map = nodeMap(row.learned.nodes.size(), mayShare(context.truth),
                          *truths.front().keyframes, keyframes.front());
   matchConstraints(context.truth, row.learned, truths.front(), context.options, row);
   scoreCoverage(context, held_out, row);

@@ -8,10 +8,12 @@
 /// - keyframes: the aligned node times of the n training demonstrations against their true
 ///   keyframes (keyframeAccuracy within LearnEvalOptions::keyframe_margin_s), pooled over the
 ///   demonstrations: F1 from the summed matches, the mean timing error over every pair;
-/// - node map: true node i is learned node i when the node counts agree; else the increasing
-///   assignment (start to start, end to end) minimising the summed distance between the true
-///   nodes' true times and their learned nodes' aligned times in the first training
-///   demonstration; none when the learned chain has fewer nodes;
+/// - node map: true node i is learned node i when the node counts agree; else the
+///   non-decreasing assignment (start to start, end to end) minimising the summed distance
+///   between the true nodes' true times and their learned nodes' aligned times in the first
+///   training demonstration, two consecutive true nodes on one learned node only where every
+///   true arc between them allows a duration of 0 (a settle where nothing moves is one pause to
+///   a segmenter: force_grasp's descend_done -> grasp); none when no such assignment exists;
 /// - regions: each true constraint is matched to the learned constraint with the same object
 ///   and quantity and the largest IoU (regionOverlap, frames resolved in the first training
 ///   demonstration at the middle of the arc's true segment or at the node's true time) among
