@@ -145,7 +145,9 @@ RegisteredCommand addLearn(CLI::App& app) {
                 "Use the demonstrations' true keyframes instead of the segmenter");
   addLearningChoices(cmd, options->learning, options->alignment);
   cmd->add_option("--robot", options->learning.robot, "Robot setup written as the default");
-  cmd->add_option("--scene", options->learning.scene, "Scene written as the default");
+  cmd->add_option("--scene", options->learning.scene,
+                  "Scene written as the default; constraints are then only in the frames of its "
+                  "objects and features (the scene the strategy will be planned in)");
   cmd->add_option("--name", options->learning.strategy_name, "Strategy name")
       ->capture_default_str();
   cmd->add_option("--max-per-arc", options->learning.max_per_arc, "Constraints kept per arc")
