@@ -151,65 +151,6 @@ ConstraintMatch scoreConstraint(const strategy::DomainConstraint& truth,
   return match;
 }
 
-/// Per true node i > 0, whether it may share the learned node of true node i - 1: every true
-/// arc from node i - 1 to node i allows a duration of 0 (a settle where nothing moves is one
-/// pause to a segmenter), and there is such an arc.
-std::vector<bool> mayShare(const strategy::StrategyGraph& truth) {
-  std::vector<bool> share(truth.nodes.size(), false);
-  for (std::size_t i = 1; i < truth.nodes.size(); ++i) {
-    bool joined = false, zero = true;
-    for (const strategy::Arc& arc : truth.arcs)
-      if (arc.from == truth.nodes[i - 1].id && arc.to == truth.nodes[i].id) {
-        joined = true;
-        zero = zero && arc.duration.contains(0.0);
-      }
-    share[i] = joined && zero;
-  }
-  return share;
-}
-
-/// The learned node of each true node: by order when the counts agree; else the
-/// non-decreasing assignment (start to start, end to end; two consecutive true nodes on one
-/// learned node only where `share` allows) that minimises the summed distance between each
-/// true node's true time and its learned node's aligned time in the first training
-/// demonstration (dynamic programming). Empty when the times do not fit the nodes or no such
-/// assignment exists.
-std::vector<int> nodeMap(std::size_t learned_nodes, const std::vector<bool>& share,
-                         const std::vector<double>& true_times,
-                         const std::vector<double>& aligned_times) {
-  const std::size_t true_nodes = share.size();
-  if (true_times.size() != true_nodes || aligned_times.size() != learned_nodes ||
-      true_nodes < 2 || learned_nodes < 2)
-    return {};
-  std::vector<int> map(true_nodes);
-  if (true_nodes == learned_nodes) {
-    for (std::size_t i = 0; i < true_nodes; ++i) map[i] = static_cast<int>(i);
-    return map;
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  // best[i][j]: least cost of true nodes 0..i with node i on learned node j; from[i][j] its j'.
-  std::vector<std::vector<double>> best(true_nodes, std::vector<double>(learned_nodes, inf));
-  std::vector<std::vector<std::size_t>> from(true_nodes, std::vector<std::size_t>(learned_nodes));
-  best[0][0] = std::abs(aligned_times[0] - true_times[0]);
-  for (std::size_t i = 1; i < true_nodes; ++i)
-    for (std::size_t j = 1; j < learned_nodes; ++j)
-      for (std::size_t k = 0; k <= j; ++k) {
-        if (k == j && !share[i]) continue;
-        const double cost = best[i - 1][k] + std::abs(aligned_times[j] - true_times[i]);
-        if (cost < best[i][j]) {
-          best[i][j] = cost;
-          from[i][j] = k;
-        }
-      }
-  if (best[true_nodes - 1][learned_nodes - 1] == inf) return {};
-  std::size_t j = learned_nodes - 1;
-  for (std::size_t i = true_nodes; i-- > 0;) {
-    map[i] = static_cast<int>(j);
-    if (i > 0) j = from[i][j];
-  }
-  return map;
-}
-
 /// The constraints of the learned chain's arcs from node `first` to node `last`.
 std::vector<const strategy::DomainConstraint*> arcConstraints(
     const strategy::StrategyGraph& learned, int first, int last) {
@@ -404,6 +345,56 @@ std::vector<robot::Scene> newScenes(const strategy::StrategyGraph& truth,
 }
 
 }  // namespace
+
+std::vector<bool> mayShare(const strategy::StrategyGraph& truth) {
+  std::vector<bool> share(truth.nodes.size(), false);
+  for (std::size_t i = 1; i < truth.nodes.size(); ++i) {
+    bool joined = false, zero = true;
+    for (const strategy::Arc& arc : truth.arcs)
+      if (arc.from == truth.nodes[i - 1].id && arc.to == truth.nodes[i].id) {
+        joined = true;
+        zero = zero && arc.duration.contains(0.0);
+      }
+    share[i] = joined && zero;
+  }
+  return share;
+}
+
+std::vector<int> nodeMap(std::size_t learned_nodes, const std::vector<bool>& share,
+                         const std::vector<double>& true_times,
+                         const std::vector<double>& aligned_times) {
+  const std::size_t true_nodes = share.size();
+  if (true_times.size() != true_nodes || aligned_times.size() != learned_nodes || true_nodes < 2 ||
+      learned_nodes < 2)
+    return {};
+  std::vector<int> map(true_nodes);
+  if (true_nodes == learned_nodes) {
+    for (std::size_t i = 0; i < true_nodes; ++i) map[i] = static_cast<int>(i);
+    return map;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  // best[i][j]: least cost of true nodes 0..i with node i on learned node j; from[i][j] its j'.
+  std::vector<std::vector<double>> best(true_nodes, std::vector<double>(learned_nodes, inf));
+  std::vector<std::vector<std::size_t>> from(true_nodes, std::vector<std::size_t>(learned_nodes));
+  best[0][0] = std::abs(aligned_times[0] - true_times[0]);
+  for (std::size_t i = 1; i < true_nodes; ++i)
+    for (std::size_t j = 1; j < learned_nodes; ++j)
+      for (std::size_t k = 0; k <= j; ++k) {
+        if (k == j && !share[i]) continue;
+        const double cost = best[i - 1][k] + std::abs(aligned_times[j] - true_times[i]);
+        if (cost < best[i][j]) {
+          best[i][j] = cost;
+          from[i][j] = k;
+        }
+      }
+  if (best[true_nodes - 1][learned_nodes - 1] == inf) return {};
+  std::size_t j = learned_nodes - 1;
+  for (std::size_t i = true_nodes; i-- > 0;) {
+    map[i] = static_cast<int>(j);
+    if (i > 0) j = from[i][j];
+  }
+  return map;
+}
 
 void checkLearnEvalOptions(const LearnEvalOptions& options) {
   if (options.train_counts.empty()) throw UsageError("learn-eval: train_counts must not be empty");

@@ -81,6 +81,22 @@ struct LearnEvalOptions {
   planning::PlannerParameters parameters;  ///< its parameters (the seed varies per scene)
 };
 
+/// Per true node i > 0 (in node order), whether it may share the learned node of true node
+/// i - 1: there is a true arc from node i - 1 to node i and every such arc allows a duration of
+/// 0 (a settle where nothing moves is one pause to a segmenter). Entry 0 is false.
+std::vector<bool> mayShare(const strategy::StrategyGraph& truth);
+
+/// The node map of the file comment: per true node (share.size() of them), the index of its
+/// learned node among `learned_nodes`, given the true nodes' true times and the learned nodes'
+/// aligned times in one demonstration. Identity when the counts agree; else the
+/// non-decreasing assignment, start to start and end to end, two consecutive true nodes on one
+/// learned node only where `share` allows, of least summed |aligned - true| time (dynamic
+/// programming). Empty when the times do not fit the counts, a count is below 2, or no such
+/// assignment exists.
+std::vector<int> nodeMap(std::size_t learned_nodes, const std::vector<bool>& share,
+                         const std::vector<double>& true_times,
+                         const std::vector<double>& aligned_times);
+
 /// Throws UsageError naming the option when one is out of range.
 void checkLearnEvalOptions(const LearnEvalOptions& options);
 
