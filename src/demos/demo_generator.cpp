@@ -114,7 +114,8 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
                                                             const DemoProgressCallback& progress) {
   checkDemoGenOptions(options);
   const strategy::StrategyGraph narrowed = withRegionMargin(expanded, options.region_margin);
-  const TaskArea area{taskObjects(expanded, scene), options.task_area_m};
+  const SceneVariation variation{options.placement_jitter_m, options.placement_yaw_deg,
+                                 options.task_area_m, options.grasp_yaw_deg};
   const auto began = std::chrono::steady_clock::now();
   for (int attempt = 0; attempt < options.attempts; ++attempt) {
     if (progress) {
@@ -123,9 +124,7 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
     }
     Rng rng(demoSeed(options.seed, index, attempt));
     const std::uint64_t planner_seed = rng.next();
-    robot::Scene placed =
-        placedScene(turnedGrasps(scene, options.grasp_yaw_deg, rng), options.placement_jitter_m,
-                    rng, options.placement_yaw_deg, &robot, area);
+    robot::Scene placed = variedScene(scene, expanded, variation, rng, &robot);
     const auto best = shortestPlan(robot, placed, narrowed, options, planner_seed, rng);
     if (!best) continue;
     GeneratedDemonstration made;

@@ -33,7 +33,6 @@ struct Context {
   const robot::RobotModel& robot;
   const learning::SegmenterModel& segmenter;
   const LearnEvalOptions& options;
-  learning::LearningOptions learning;  ///< the options', frames on the plan scene's objects only
   const LearnEvalCallback& progress;
   Clock::time_point began;
 
@@ -317,7 +316,7 @@ LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration
             .keyframes;
   }
   learning::LearnedStrategy learned =
-      learning::learnStrategy(withheld, keyframes, context.learning);
+      learning::learnStrategy(withheld, keyframes, context.options.learning);
   row.learning_s = secondsSince(began);
   row.learned = std::move(learned.strategy);
   row.nodes = static_cast<int>(row.learned.nodes.size());
@@ -336,11 +335,11 @@ std::vector<robot::Scene> newScenes(const strategy::StrategyGraph& truth,
                                     const robot::Scene& plan_scene, const robot::RobotModel& robot,
                                     const LearnEvalOptions& options) {
   Rng rng(demoSeed(options.seed, 0, 1000));
-  const TaskArea area{taskObjects(truth, plan_scene), options.generator.task_area_m};
+  const SceneVariation variation{options.scene_jitter_m, options.scene_yaw_deg,
+                                 options.generator.task_area_m, options.generator.grasp_yaw_deg};
   std::vector<robot::Scene> scenes;
   for (int s = 0; s < options.new_scenes; ++s)
-    scenes.push_back(placedScene(turnedGrasps(plan_scene, options.generator.grasp_yaw_deg, rng),
-                                 options.scene_jitter_m, rng, options.scene_yaw_deg, &robot, area));
+    scenes.push_back(variedScene(plan_scene, truth, variation, rng, &robot));
   return scenes;
 }
 
@@ -422,9 +421,10 @@ LearnEvalResult evaluateLearning(const strategy::StrategyGraph& truth,
                                  const LearnEvalOptions& options,
                                  const LearnEvalCallback& progress) {
   checkLearnEvalOptions(options);
-  learning::LearningOptions learning = options.learning;
-  learning.target_frames = learning::targetFrames(plan_scene);
-  const Context context{truth, robot, segmenter, options, learning, progress, Clock::now()};
+  // Learned constraints only in frames that the plan scene has.
+  LearnEvalOptions eval = options;
+  eval.learning.target_frames = learning::targetFrames(plan_scene);
+  const Context context{truth, robot, segmenter, eval, progress, Clock::now()};
   const int most = *std::max_element(options.train_counts.begin(), options.train_counts.end());
   DemoGenOptions generator = options.generator;
   generator.count = most + options.held_out;

@@ -175,4 +175,12 @@ std::vector<std::string> taskObjects(const strategy::StrategyGraph& strategy,
   return objects;
 }
 
+robot::Scene variedScene(const robot::Scene& scene, const strategy::StrategyGraph& strategy,
+                         const SceneVariation& variation, Rng& rng,
+                         const robot::RobotModel* robot) {
+  const TaskArea area{taskObjects(strategy, scene), variation.task_area_m};
+  return placedScene(turnedGrasps(scene, variation.grasp_yaw_deg, rng), variation.jitter_m, rng,
+                     variation.yaw_deg, robot, area);
+}
+
 }  // namespace stratagem::demos

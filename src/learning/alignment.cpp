@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 
 #include "stratagem/core/error.h"
 
@@ -37,8 +38,7 @@ void checkOptions(const AlignmentOptions& options) {
       !(options.detection.min_separation_seconds >= 0))
     throw UsageError(
         "alignDemonstrations: descriptor_sigma > 0, phase_sigma >= 0, max_refinements >= 0 and a "
-        "minimum "
-        "separation >= 0 are required");
+        "minimum separation >= 0 are required");
 }
 
 double logOdds(double p) {
@@ -202,38 +202,27 @@ Placement place(const Candidates& c, int nodes, const Consensus& consensus, doub
                    "nodes", std::to_string(nodes));
 }
 
-/// The total evidence of each K from 2 up to two more than the most detections (the sum over
-/// the demonstrations of their best placements), until some demonstration cannot hold K.
-std::vector<double> evidenceByNodes(const std::vector<Candidates>& all, const Alignment& alignment,
-                                    const AlignmentOptions& options) {
+/// Per K from 2 up to two more than the most detections, each demonstration's best evidence
+/// for K (its best placement), until some demonstration cannot hold K.
+std::vector<std::vector<double>> scoresByNodes(const std::vector<Candidates>& all,
+                                               const Alignment& alignment,
+                                               const AlignmentOptions& options) {
   std::size_t most = 0;
   for (const auto& d : alignment.detected) most = std::max(most, d.size());
-  std::vector<double> evidence;
+  std::vector<std::vector<double>> scores;
   for (int k = 2; k <= static_cast<int>(most) + 2; ++k) {
-    double total = 0.0;
+    std::vector<double> row;
     for (const Candidates& c : all)
-      total += place(c, k, {}, options.detection.min_separation_seconds).score;
-    if (total == kInfeasible) break;
-    evidence.push_back(total);
+      row.push_back(place(c, k, {}, options.detection.min_separation_seconds).score);
+    if (std::find(row.begin(), row.end(), kInfeasible) != row.end()) break;
+    scores.push_back(std::move(row));
   }
-  return evidence;
+  return scores;
 }
 
 /// The index of the best value (ties to the earlier).
 std::size_t bestIndex(const std::vector<double>& values) {
   return static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
-}
-
-/// One demonstration's own K: the best evidence of its placements alone, K from 2 up to
-/// `largest` (ties to the smaller K).
-int ownNodes(const Candidates& c, const AlignmentOptions& options, int largest) {
-  std::vector<double> scores;
-  for (int k = 2; k <= largest; ++k) {
-    const double score = place(c, k, {}, options.detection.min_separation_seconds).score;
-    if (score == kInfeasible) break;
-    scores.push_back(score);
-  }
-  return static_cast<int>(bestIndex(scores)) + 2;
 }
 
 /// The median of the demonstrations' own K (of the two middle ones with an even count, the one
@@ -251,16 +240,22 @@ int majorityNodes(const std::vector<int>& own, const std::vector<double>& eviden
   return k;
 }
 
-/// K by the rule of the options (file comment, step 2); records what explains it.
+/// K by the rule of the options (file comment, step 2); records what explains it: the total
+/// evidence of each K and, for the majority, each demonstration's own K (its best evidence
+/// alone, ties to the smaller K).
 int consensusNodes(const std::vector<Candidates>& all, const AlignmentOptions& options,
                    Alignment& alignment) {
-  alignment.evidence_by_nodes = evidenceByNodes(all, alignment, options);
-  if (alignment.evidence_by_nodes.empty()) return 2;
+  const std::vector<std::vector<double>> scores = scoresByNodes(all, alignment, options);
+  if (scores.empty()) return 2;
+  for (const std::vector<double>& row : scores)
+    alignment.evidence_by_nodes.push_back(std::accumulate(row.begin(), row.end(), 0.0));
   if (options.node_count == NodeCountRule::kEvidence)
     return static_cast<int>(bestIndex(alignment.evidence_by_nodes)) + 2;
-  // Every demonstration can hold each K of evidence_by_nodes: no own K goes beyond them.
-  const int largest = static_cast<int>(alignment.evidence_by_nodes.size()) + 1;
-  for (const Candidates& c : all) alignment.own_nodes.push_back(ownNodes(c, options, largest));
+  for (std::size_t d = 0; d < all.size(); ++d) {
+    std::vector<double> own;
+    for (const std::vector<double>& row : scores) own.push_back(row[d]);
+    alignment.own_nodes.push_back(static_cast<int>(bestIndex(own)) + 2);
+  }
   return majorityNodes(alignment.own_nodes, alignment.evidence_by_nodes);
 }
 

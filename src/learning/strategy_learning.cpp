@@ -105,19 +105,13 @@ bool holdsAnObject(const Demonstration& demo, const std::string& entity) {
                      [&](const robot::SceneObject& o) { return o.held_by == entity; });
 }
 
-/// The rigid body of an entity as a reference frame: fixed objects are their own (a cup
-/// standing at a new place in each demonstration carries its own frame there).
-std::string frameBodyOf(const Demonstration& demo, const std::string& frame) {
-  return frame == "world" ? "world" : rigidBodyOf(demo, frame);
-}
-
 /// Whether `entity` turns like an earlier frame of the same body (its rotation relative to it
 /// is the identity within 1e-9): such frames give the same regions.
 bool turnsLike(const Demonstration& demo, const std::string& entity,
                const std::vector<std::string>& frames) {
   const Eigen::Matrix3d rotation = framePose(demo, entity, 0).linear();
   return std::any_of(frames.begin(), frames.end(), [&](const std::string& frame) {
-    return frameBodyOf(demo, frame) == frameBodyOf(demo, entity) &&
+    return rigidBodyOf(demo, frame) == rigidBodyOf(demo, entity) &&
            (framePose(demo, frame, 0).linear().transpose() * rotation - Eigen::Matrix3d::Identity())
                    .norm() < 1e-9;
   });
@@ -221,7 +215,7 @@ std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
   constexpr Quantity kPoseQuantities[] = {Quantity::kPosition, Quantity::kAxisZ, Quantity::kAxisX,
                                           Quantity::kAxisY, Quantity::kVelocity};
   for (const std::string& frame : referenceFrames(demo, options)) {
-    const std::string frame_body = frameBodyOf(demo, frame);
+    const std::string frame_body = rigidBodyOf(demo, frame);
     for (const std::string& entity : poseEntities(demo)) {
       const std::string body = bodyOf(demo, entity, options);
       if (body == "world" || body == frame_body || holdsAnObject(demo, entity) ||
@@ -536,6 +530,7 @@ constexpr int kGrowthHalvings = 6;
 Scored grown(Learner& learner, const Scored& s, const Span& span) {
   if (!learner.options.grow || growingBounds(constraintOf(s)) == 0) return s;
   std::vector<double> growth = spreadGrowth(learner, s, span);
+  if (*std::max_element(growth.begin(), growth.end()) == 0) return s;
   const bool node = span.previous.has_value();
   for (int halving = 0; halving < kGrowthHalvings; ++halving) {
     Scored g = s;
@@ -543,7 +538,6 @@ Scored grown(Learner& learner, const Scored& s, const Span& span) {
     g.fit.volume = regionVolume(constraintOf(g));
     scoreRatios(learner, g);
     g.growth = *std::max_element(growth.begin(), growth.end());
-    if (g.growth == 0) return s;
     if (isInformative(learner, g) || (node && isChange(learner, g, *span.previous))) return g;
     for (double& bound : growth) bound /= 2;
   }

@@ -31,6 +31,17 @@ std::string writeDemos(const TempDir& dir, int count) {
   return args;
 }
 
+/// Writes the demonstrations with their keyframes withheld and returns their CSV paths, quoted
+/// and joined by spaces.
+std::string writeWithoutKeyframes(const TempDir& dir, std::vector<learning::Demonstration> demos) {
+  std::string args;
+  for (learning::Demonstration& demo : demos) {
+    demo.keyframes.reset();
+    args += " '" + learning::writeDemonstration(dir.path(), demo).string() + "'";
+  }
+  return args;
+}
+
 std::string readText(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::stringstream text;
@@ -95,11 +106,7 @@ TEST(LearnCliTest, TheShippedSegmenterFindsTheNodesOfDemonstrationsMadeElsewhere
   // model and the alignment find the true chain, and learning finds its constraints.
   TempDir dir;
   const Demos demos = pourDemos(4);
-  std::string args;
-  for (learning::Demonstration demo : demos.demos) {
-    demo.keyframes.reset();
-    args += " '" + learning::writeDemonstration(dir.path(), demo).string() + "'";
-  }
+  const std::string args = writeWithoutKeyframes(dir, demos.demos);
   const auto strategy = dir.path() / "pour.yaml";
   const auto report = dir.path() / "pour.json";
   const RunResult run = runStratagem("learn" + args + " -o '" + strategy.string() + "' --report '" +
@@ -153,11 +160,7 @@ TEST(LearnCliTest, AStandingCupMovedBetweenDemonstrationsGivesItsOwnFrame) {
   // frame, holds on fresh demonstrations with the cup at other places, and the report says why
   // the world-frame alternative lost. The bottle's orientation is one axis: upright.
   TempDir dir;
-  std::string args;
-  for (learning::Demonstration demo : standingPourDemos(5)) {
-    demo.keyframes.reset();
-    args += " '" + learning::writeDemonstration(dir.path(), demo).string() + "'";
-  }
+  const std::string args = writeWithoutKeyframes(dir, standingPourDemos(5));
   const auto strategy = dir.path() / "standing.yaml";
   const auto report = dir.path() / "standing.json";
   const RunResult run = runStratagem("learn" + args + " -o '" + strategy.string() + "' --report '" +

@@ -47,6 +47,21 @@ robot::Scene placedScene(const robot::Scene& scene, double jitter_m, Rng& rng,
 /// (UsageError).
 robot::Scene turnedGrasps(const robot::Scene& scene, double yaw_deg, Rng& rng);
 
+/// How a scene is varied for a demonstration or a new scene (variedScene).
+struct SceneVariation {
+  double jitter_m = 0.05;                    ///< fixed objects' move in x and y, >= 0
+  double yaw_deg = kDefaultPlacementYawDeg;  ///< and turn about the vertical, >= 0
+  double task_area_m = 0.15;                 ///< the strategy's own fixed objects' move, >= 0
+  double grasp_yaw_deg = 0;                  ///< held objects' grasp turn, in [0, 180]
+};
+
+/// `scene` varied for `strategy`: its grasps turned (turnedGrasps), then placed (placedScene
+/// with the robot check when `robot` is given) with the strategy's own fixed objects
+/// (taskObjects) within the task area. Throws UsageError as those do.
+robot::Scene variedScene(const robot::Scene& scene, const strategy::StrategyGraph& strategy,
+                         const SceneVariation& variation, Rng& rng,
+                         const robot::RobotModel* robot = nullptr);
+
 /// The fixed objects of `scene` that `strategy`'s node and arc constraints name, as the
 /// constrained object or as the region's frame (`Cup` for `Cup.opening`), in scene order.
 std::vector<std::string> taskObjects(const strategy::StrategyGraph& strategy,
