@@ -110,13 +110,14 @@ std::unique_ptr<constraints::Projector> makeProjector(const std::string& name) {
 
 PlanningProblem::PlanningProblem(const robot::RobotModel& robot, const robot::Scene& scene,
                                  const strategy::StrategyGraph& strategy, Eigen::VectorXd start,
-                                 const PlannerParameters& parameters)
+                                 const PlannerParameters& parameters,
+                                 const std::vector<robot::AllowedContact>& contacts)
     : robot_(robot),
       scene_(scene),
       parameters_(parameters),
       strategy_(strategy),
       start_(std::move(start)),
-      collision_(robot, scene) {
+      collision_(robot, scene, contacts) {
   if (strategy.hasSubStrategies()) {
     throw UsageError("PlanningProblem: expand the strategy's sub-strategies first");
   }

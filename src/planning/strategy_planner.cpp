@@ -7,6 +7,7 @@
 #include "stratagem/core/error.h"
 #include "stratagem/planning/ompl_projected_planner.h"
 #include "stratagem/planning/tdcsp_rrt.h"
+#include "stratagem/robot/kinematics.h"
 #include "stratagem/strategy/decomposition.h"
 #include "stratagem/strategy/temporal_mapping.h"
 #include "stratagem/temporal/stn.h"
@@ -78,6 +79,92 @@ std::vector<strategy::StrategyGraph> withCutGoals(std::vector<strategy::Strategy
   return segments;
 }
 
+/// InputError for a grasp, release or allowed contact that does not resolve against robot and
+/// scene, or that grasps a held object or releases one not held.
+void checkWorldChanges(const robot::RobotModel& robot, const robot::Scene& scene,
+                       const strategy::StrategyGraph& expanded) {
+  strategy::GraspContext context;
+  for (const auto& object : scene.objects) {
+    context.holder_at_start[object.name] = object.held_by.value_or("");
+  }
+  for (const auto& m : robot.manipulators()) context.manipulators.push_back(m.name);
+  strategy::checkGraspEvents(expanded, context);
+  for (const strategy::Arc& arc : expanded.arcs) {
+    for (const strategy::ContactPair& pair : arc.allowed_contacts) {
+      for (const std::string* side : {&pair.first, &pair.second}) {
+        if (!robot::namesContactSide(robot, scene, *side))
+          throw InputError(pair.where, "no group, link or object of that name", "allowed_contacts",
+                           *side);
+      }
+    }
+  }
+}
+
+/// InputError unless every grasp and release is at the end of a segment and every arc that
+/// allows contacts spans its segment: the planner plans each segment in one world.
+void requireWorldChangesAtCuts(const std::vector<strategy::StrategyGraph>& segments) {
+  for (const strategy::StrategyGraph& segment : segments) {
+    for (std::size_t i = 1; i + 1 < segment.nodes.size(); ++i) {
+      const strategy::Node& node = segment.nodes[i];
+      if (node.attach.empty() && node.detach.empty()) continue;
+      throw InputError(node.where,
+                       "the planner needs every path from start to target to pass through a node "
+                       "that grasps or releases (it plans the parts between them in turn)",
+                       node.attach.empty() ? "detach" : "attach", node.id);
+    }
+    for (const strategy::Arc& arc : segment.arcs) {
+      if (arc.allowed_contacts.empty()) continue;
+      if (arc.from == segment.start().id && arc.to == segment.target().id) continue;
+      throw InputError(
+          arc.allowed_contacts.front().where,
+          "the planner needs an arc that allows contacts to run between two nodes "
+          "every path from start to target passes through, with no other arc beside it",
+          "allowed_contacts", arc.from + " -> " + arc.to);
+    }
+  }
+}
+
+/// The contacts the arcs of a segment allow.
+std::vector<robot::AllowedContact> segmentContacts(const strategy::StrategyGraph& segment) {
+  std::vector<robot::AllowedContact> contacts;
+  for (const strategy::Arc& arc : segment.arcs) {
+    for (const strategy::ContactPair& pair : arc.allowed_contacts) {
+      contacts.push_back({pair.first, pair.second, arc.contact_depth});
+    }
+  }
+  return contacts;
+}
+
+robot::SceneObject& objectNamed(robot::Scene& scene, const std::string& name) {
+  return *std::find_if(scene.objects.begin(), scene.objects.end(),
+                       [&](const robot::SceneObject& o) { return o.name == name; });
+}
+
+/// The scene after the releases and grasps at `node`, the robot at q: a released object stands
+/// where its holder leaves it, a grasped one is held at its pose in the TCP frame at q.
+robot::Scene afterGrasps(const robot::RobotModel& robot, robot::Scene scene,
+                         const strategy::Node& node, const Eigen::VectorXd& q) {
+  if (node.attach.empty() && node.detach.empty()) return scene;
+  robot::RobotData data(robot);
+  robot::forwardKinematics(robot, data, q);
+  const auto tcp = [&](const std::string& manipulator) {
+    const robot::Manipulator& m = *robot.findManipulator(manipulator);
+    return data.link_poses[m.tip] * m.tcp;
+  };
+  for (const strategy::Detachment& d : node.detach) {
+    robot::SceneObject& object = objectNamed(scene, d.object);
+    object.pose = tcp(*object.held_by) * object.grasp;
+    object.held_by.reset();
+    object.grasp = Eigen::Isometry3d::Identity();
+  }
+  for (const strategy::Attachment& a : node.attach) {
+    robot::SceneObject& object = objectNamed(scene, a.object);
+    object.grasp = tcp(a.to).inverse() * object.pose;
+    object.held_by = a.to;
+  }
+  return scene;
+}
+
 /// Iterations of the first attempt at a later segment (see planStrategy).
 constexpr std::uint64_t kFirstAttemptIterations = 500;
 
@@ -130,9 +217,13 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
                   const strategy::StrategyGraph& expanded, const Eigen::VectorXd& start,
                   const StrategyPlanOptions& options, const Termination& termination) {
   const double tick = options.parameters.tick_seconds;
+  const bool changes_world = expanded.changesWorld();
+  if (changes_world) checkWorldChanges(robot, scene, expanded);
   const auto segments =
       withCutGoals(strategy::decomposeAtCutNodes(withoutImpliedDurations(expanded, tick)));
+  requireWorldChangesAtCuts(segments);
   const int count = static_cast<int>(segments.size());
+  std::vector<robot::Scene> scenes(segments.size());
   std::vector<Plan> plans(segments.size());
   std::vector<int> attempts(segments.size(), 0);
   // A later segment fails mostly where the goal of the one before left it with no way on (a
@@ -152,9 +243,10 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
     PlannerParameters parameters = options.parameters;
     parameters.seed = options.parameters.seed + 7919 * static_cast<std::uint64_t>(attempts[i]);
     const Eigen::VectorXd& from = i == 0 ? start : plans[i - 1].configurations.back();
+    scenes[i] = afterGrasps(robot, i == 0 ? scene : scenes[i - 1], segments[i].start(), from);
     const PlanningProblem problem(
-        robot, scene, shiftedSegment(segments[i], static_cast<double>(start_tick) * tick), from,
-        parameters);
+        robot, scenes[i], shiftedSegment(segments[i], static_cast<double>(start_tick) * tick), from,
+        parameters, segmentContacts(segments[i]));
     const int doublings = std::min(attempts[i] + returns[i], 40);
     const std::uint64_t iterations = i == 0 ? 0 : kFirstAttemptIterations << doublings;
     last = makePlanner(options.planner, problem)
@@ -185,11 +277,53 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
       appendSegment(whole, p, offset);
       offset += static_cast<Tick>(p.configurations.size()) - 1;
     }
+    for (int k = 0; changes_world && k < count; ++k) {
+      whole.worlds.push_back({segments[k], scenes[k], segmentContacts(segments[k])});
+    }
   }
   whole.tick_seconds = tick;
   stats.segments = count;
   stats.time_s = termination.elapsedSeconds();
   whole.stats = stats;
+  return whole;
+}
+
+Plan shortcutInWorlds(const robot::RobotModel& robot, const Plan& solved,
+                      const PlannerParameters& parameters, Rng& rng, const ShortcutOptions& options,
+                      const Termination& termination) {
+  if (!solved.solved() || solved.worlds.empty()) {
+    throw UsageError("shortcutInWorlds: a solved plan with worlds is needed");
+  }
+  // Shortening a segment moves every later node earlier: a window with a positive lower bound
+  // beyond the first segment might then be missed.
+  for (std::size_t k = 1; k < solved.worlds.size(); ++k) {
+    for (const strategy::Node& node : solved.worlds[k].segment.nodes) {
+      if (node.window && node.window->lower() > 0) return solved;
+    }
+  }
+  Plan whole = solved;
+  whole.configurations.clear();
+  for (const PlanWorld& world : solved.worlds) {
+    const Tick from = solved.node_ticks.at(world.segment.start().id);
+    const Tick to = solved.node_ticks.at(world.segment.target().id);
+    Plan part;
+    part.status = PlanStatus::kSolved;
+    part.tick_seconds = solved.tick_seconds;
+    part.configurations.assign(solved.configurations.begin() + from,
+                               solved.configurations.begin() + to + 1);
+    for (const auto& node : world.segment.nodes) {
+      part.node_ticks[node.id] = solved.node_ticks.at(node.id) - from;
+    }
+    const Tick offset =
+        whole.configurations.empty() ? 0 : static_cast<Tick>(whole.configurations.size()) - 1;
+    const PlanningProblem problem(
+        robot, world.scene,
+        shiftedSegment(world.segment, static_cast<double>(offset) * solved.tick_seconds),
+        part.configurations.front(), parameters, world.contacts);
+    const Plan shorter = shortcut(problem, part, rng, options, termination);
+    appendSegment(whole, shorter, offset);
+    whole.stats += shorter.stats;
+  }
   return whole;
 }
 

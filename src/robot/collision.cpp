@@ -26,15 +26,17 @@ struct CollisionModel::Impl {
   };
 
   std::vector<CollisionBody> bodies;
-  std::vector<Placed> geometries;   ///< grouped by body, in body order
-  std::vector<int> first_geometry;  ///< per body, its first geometry; one extra at the end
-  std::vector<char> checked;        ///< bodies x bodies: whether the pair is checked
+  std::vector<Placed> geometries;     ///< grouped by body, in body order
+  std::vector<int> first_geometry;    ///< per body, its first geometry; one extra at the end
+  std::vector<char> checked;          ///< bodies x bodies: whether the pair is checked
+  std::vector<double> allowed_depth;  ///< bodies x bodies: allowed depth, negative: none
   int checked_pairs = 0;
   std::size_t link_count = 0;
   /// FCL's CollisionObject constructor rewrites the geometry's local AABB: serialise it.
   mutable std::mutex construction;
 
   bool isChecked(BodyId a, BodyId b) const { return checked[a * bodies.size() + b] != 0; }
+  double allowedDepth(BodyId a, BodyId b) const { return allowed_depth[a * bodies.size() + b]; }
 };
 
 struct CollisionData::Impl {
@@ -46,6 +48,7 @@ struct CollisionData::Impl {
   fcl::DynamicAABBTreeCollisionManagerd fixed_tree;
   fcl::CollisionRequestd collision_request;
   fcl::CollisionResultd collision_result;
+  fcl::CollisionRequestd depth_request;  ///< with contacts, for pairs allowed to touch
   fcl::DistanceRequestd distance_request;
   fcl::DistanceResultd distance_result;
 };
@@ -153,6 +156,54 @@ void choosePairs(Model& model, const RobotModel& robot) {
   }
 }
 
+/// Every link below one of the group's joints (the links they move), or nullopt when `name`
+/// is no manipulator or hand.
+std::optional<std::vector<char>> groupLinks(const RobotModel& robot, std::string_view name) {
+  const std::vector<int>* indices = robot.findGroup(name);
+  if (indices == nullptr) return std::nullopt;
+  const auto& links = robot.links();
+  const auto& joints = robot.joints();
+  std::vector<char> moved(links.size(), 0);
+  for (std::size_t id = 1; id < links.size(); ++id) {  // parents come before children
+    const Joint& joint = joints[links[id].parent_joint];
+    const JointId leader = joint.mimic ? joint.mimic->joint : links[id].parent_joint;
+    const int q = joints[leader].q_index;
+    const bool own = q >= 0 && std::find(indices->begin(), indices->end(), q) != indices->end();
+    moved[id] = own || moved[joint.parent];
+  }
+  return moved;
+}
+
+/// The bodies a contact side names (see AllowedContact); UsageError for an unknown name.
+std::vector<BodyId> sideBodies(const Model& model, const RobotModel& robot, std::string_view name) {
+  std::vector<BodyId> ids;
+  const std::optional<std::vector<char>> group = groupLinks(robot, name);
+  for (BodyId id = 0; id < static_cast<BodyId>(model.bodies.size()); ++id) {
+    const CollisionBody& body = model.bodies[id];
+    const bool link = body.kind == CollisionBody::Kind::kLink;
+    if (group ? link && (*group)[body.link] : body.name == name) ids.push_back(id);
+  }
+  if (!group && !robot.findLink(name) && ids.empty())
+    throw UsageError("allowed contact: no group, link or object named '" + std::string(name) + "'");
+  return ids;
+}
+
+void allowContacts(Model& model, const RobotModel& robot,
+                   const std::vector<AllowedContact>& allowed) {
+  const std::size_t n = model.bodies.size();
+  model.allowed_depth.assign(n * n, -1.0);
+  for (const AllowedContact& contact : allowed) {
+    if (!(contact.max_depth >= 0)) throw UsageError("allowed contact: negative depth");
+    for (const BodyId a : sideBodies(model, robot, contact.first)) {
+      for (const BodyId b : sideBodies(model, robot, contact.second)) {
+        double& depth = model.allowed_depth[a * n + b];
+        depth = std::max(depth, contact.max_depth);
+        model.allowed_depth[b * n + a] = depth;
+      }
+    }
+  }
+}
+
 // ---- placing ----------------------------------------------------------------------------
 
 void requireMatch(const CollisionModel& model, Data& data, const RobotData& robot_data) {
@@ -193,6 +244,17 @@ struct CollideQuery {
   bool found = false;              ///< some checked pair is in contact
 };
 
+/// The deepest interpenetration of two overlapping geometries (FCL's contacts), metres.
+double contactDepth(Data& data, const fcl::CollisionObjectd* o1, const fcl::CollisionObjectd* o2) {
+  data.collision_result.clear();
+  fcl::collide(o1, o2, data.depth_request, data.collision_result);
+  double depth = 0;
+  for (std::size_t i = 0; i < data.collision_result.numContacts(); ++i) {
+    depth = std::max(depth, data.collision_result.getContact(i).penetration_depth);
+  }
+  return depth;
+}
+
 bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) {
   auto& query = *static_cast<CollideQuery*>(raw);
   Data& data = *query.data;
@@ -203,6 +265,9 @@ bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void*
   if (query.found_pairs && (*query.found_pairs)[a * n + b]) return false;
   data.collision_result.clear();
   if (fcl::collide(o1, o2, data.collision_request, data.collision_result) == 0) return false;
+  if (const double allowed = data.model->allowedDepth(a, b); allowed >= 0) {
+    if (contactDepth(data, o1, o2) <= allowed) return false;
+  }
   query.found = true;
   if (query.found_pairs) (*query.found_pairs)[a * n + b] = (*query.found_pairs)[b * n + a] = 1;
   return query.stop_at_first;
@@ -265,7 +330,12 @@ BodyId requireBody(const CollisionModel& model, std::string_view name) {
 
 // ---- CollisionModel ---------------------------------------------------------------------
 
-CollisionModel::CollisionModel(const RobotModel& robot, const Scene& scene)
+bool namesContactSide(const RobotModel& robot, const Scene& scene, std::string_view name) {
+  return robot.findGroup(name) || robot.findLink(name) || scene.findObject(name);
+}
+
+CollisionModel::CollisionModel(const RobotModel& robot, const Scene& scene,
+                               const std::vector<AllowedContact>& allowed)
     : impl_(std::make_unique<Impl>()) {
   validateScene(scene, robot);
   impl_->link_count = robot.links().size();
@@ -274,6 +344,7 @@ CollisionModel::CollisionModel(const RobotModel& robot, const Scene& scene)
   addLinks(*impl_, robot, factory);
   addObjects(*impl_, robot, scene, factory);
   choosePairs(*impl_, robot);
+  allowContacts(*impl_, robot, allowed);
 }
 
 CollisionModel::CollisionModel(const RobotModel& robot) : CollisionModel(robot, Scene{}) {}
@@ -293,6 +364,8 @@ std::optional<BodyId> CollisionModel::findBody(std::string_view name) const {
 
 bool CollisionModel::pairChecked(BodyId a, BodyId b) const { return impl_->isChecked(a, b); }
 
+double CollisionModel::allowedDepth(BodyId a, BodyId b) const { return impl_->allowedDepth(a, b); }
+
 int CollisionModel::checkedPairCount() const { return impl_->checked_pairs; }
 
 // ---- CollisionData ----------------------------------------------------------------------
@@ -302,6 +375,8 @@ CollisionData::CollisionData(const CollisionModel& model) : impl_(std::make_uniq
   const Model& m = model.impl();
   data.model = &m;
   data.collision_request.gjk_solver_type = fcl::GST_LIBCCD;
+  data.depth_request = fcl::CollisionRequestd(16, true);
+  data.depth_request.gjk_solver_type = fcl::GST_LIBCCD;
   data.distance_request.gjk_solver_type = fcl::GST_INDEP;
   data.distance_request.distance_tolerance = 1e-9;  // FCL's 1e-6 is off by up to ~5e-6 m
   data.body_of.resize(m.geometries.size());

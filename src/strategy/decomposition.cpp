@@ -8,12 +8,22 @@ namespace stratagem::strategy {
 
 namespace {
 
+/// Whether the world changes at node i: it grasps or releases, or an arc that allows contacts
+/// begins or ends there.
+bool changesWorldAt(const StrategyGraph& graph, std::size_t i) {
+  const Node& node = graph.nodes[i];
+  if (!node.attach.empty() || !node.detach.empty()) return true;
+  return std::any_of(graph.arcs.begin(), graph.arcs.end(), [&](const Arc& arc) {
+    return !arc.allowed_contacts.empty() && (arc.from == node.id || arc.to == node.id);
+  });
+}
+
 /// The cut nodes of the graph, in path order.
 std::vector<std::size_t> cutNodes(const StrategyGraph& graph, const detail::Adjacency& adjacency) {
   const std::size_t target = graph.nodes.size() - 1;
   std::vector<std::size_t> cuts;
   for (std::size_t i = 1; i < target; ++i) {
-    if (graph.nodes[i].constraints.empty()) continue;
+    if (graph.nodes[i].constraints.empty() && !changesWorldAt(graph, i)) continue;
     if (!detail::reachable(adjacency, 0, true, i)[target]) cuts.push_back(i);
   }
   // Cut nodes lie on every path, so each one's ancestors include the earlier ones'.

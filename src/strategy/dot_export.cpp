@@ -1,5 +1,7 @@
 #include "stratagem/strategy/dot_export.h"
 
+#include <cmath>
+
 namespace stratagem::strategy {
 
 namespace {
@@ -34,8 +36,12 @@ std::string nodeLine(const StrategyGraph& graph, const Node& node) {
   std::vector<std::string> beside;
   if (start || target) beside.push_back(start ? "x_s" : "x_t");
   addConstraints(beside, node.constraints);
+  for (const Attachment& a : node.attach) beside.push_back("grasp " + a.object + " by " + a.to);
+  for (const Detachment& d : node.detach) beside.push_back("release " + d.object);
   std::string attributes = "label=" + quoted(inside);
   if (!beside.empty()) attributes += ", xlabel=" + quoted(beside);
+  if (!node.attach.empty() || !node.detach.empty())
+    attributes += ", penwidth=2.5, color=\"#2e7d32\"";
   if (start || target) {
     attributes += std::string(", shape=doublecircle, style=\"bold,filled\", fillcolor=") +
                   (start ? "\"#cfe2ff\"" : "\"#ffe0b2\"");
@@ -53,6 +59,11 @@ std::string arcLine(const Arc& arc) {
     lines.push_back(arc.moving->empty() ? "moving: none" : moving);
   }
   addConstraints(lines, arc.constraints);
+  for (const ContactPair& p : arc.allowed_contacts) {
+    lines.push_back("contact " + p.first + " ~ " + p.second + " ≤ " +
+                    std::to_string(static_cast<int>(std::lround(arc.contact_depth * 1000))) +
+                    " mm");
+  }
   const std::string style = arc.sub_strategy ? ", style=\"bold,dotted\"" : "";
   return "  " + quoted(arc.from) + " -> " + quoted(arc.to) + " [label=" + quoted(lines) + style +
          "];\n";

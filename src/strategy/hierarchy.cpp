@@ -62,11 +62,19 @@ Arc durationArc(const std::string& from, const std::string& to, const TimeUnion&
 
 bool saysNothing(const Arc& arc) {
   return arc.duration == TimeUnion(0.0, infinityOf<double>()) && arc.constraints.empty() &&
-         !arc.moving;
+         !arc.moving && arc.allowed_contacts.empty();
 }
 
-void append(std::vector<DomainConstraint>& to, const std::vector<DomainConstraint>& more) {
+template <class T>
+void append(std::vector<T>& to, const std::vector<T>& more) {
   to.insert(to.end(), more.begin(), more.end());
+}
+
+/// Adds a sub-strategy end node's constraints, grasps and releases to the node it merges into.
+void mergeEnd(Node& into, const Node& end) {
+  append(into.constraints, end.constraints);
+  append(into.attach, end.attach);
+  append(into.detach, end.detach);
 }
 
 void requireStartAtZero(const Node& start) {
@@ -86,8 +94,8 @@ void inlineSub(const Arc& arc, const StrategyGraph& sub, Builder& builder) {
     return prefix + "/" + id;
   };
   requireStartAtZero(sub.start());
-  append(builder.node(arc.from).constraints, sub.start().constraints);
-  append(builder.node(arc.to).constraints, sub.target().constraints);
+  mergeEnd(builder.node(arc.from), sub.start());
+  mergeEnd(builder.node(arc.to), sub.target());
   if (!saysNothing(arc)) {
     Arc own = arc;
     own.sub_strategy.reset();

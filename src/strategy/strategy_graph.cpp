@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -175,6 +176,94 @@ bool StrategyGraph::hasSubStrategies() const {
                      [](const Arc& arc) { return arc.sub_strategy.has_value(); });
 }
 
+bool StrategyGraph::changesWorld() const {
+  return std::any_of(nodes.begin(), nodes.end(),
+                     [](const Node& n) { return !n.attach.empty() || !n.detach.empty(); }) ||
+         std::any_of(arcs.begin(), arcs.end(),
+                     [](const Arc& a) { return !a.allowed_contacts.empty(); });
+}
+
+namespace {
+
+/// One grasp or release of an object, at a node.
+struct GraspEvent {
+  std::size_t node = 0;                ///< index of the node
+  const Attachment* attach = nullptr;  ///< the grasp, or null for a release
+  const Detachment* detach = nullptr;  ///< the release, or null for a grasp
+  const SourceLocation& where() const { return attach ? attach->where : detach->where; }
+  const char* key() const { return attach ? "attach" : "detach"; }
+};
+
+/// Every object's grasps and releases, in node order.
+std::map<std::string, std::vector<GraspEvent>> graspEvents(const StrategyGraph& graph) {
+  std::map<std::string, std::vector<GraspEvent>> events;
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+    for (const Attachment& a : graph.nodes[i].attach) events[a.object].push_back({i, &a, nullptr});
+    for (const Detachment& d : graph.nodes[i].detach) events[d.object].push_back({i, nullptr, &d});
+  }
+  return events;
+}
+
+/// InputError at the first grasp or release of an object whose order against another one of
+/// that object the graph does not fix (neither node reaches the other).
+void checkGraspOrder(const StrategyGraph& graph, const detail::Adjacency& adjacency) {
+  for (const auto& [object, events] : graspEvents(graph)) {
+    for (std::size_t a = 0; a < events.size(); ++a) {
+      const auto after = detail::reachable(adjacency, events[a].node, true);
+      for (std::size_t b = a + 1; b < events.size(); ++b) {
+        if (after[events[b].node] ||
+            detail::reachable(adjacency, events[b].node, true)[events[a].node])
+          continue;
+        throw InputError(events[b].where(),
+                         "the order of this grasp or release of " + object +
+                             " against the one at node " + graph.nodes[events[a].node].id +
+                             " is not fixed by the arcs",
+                         events[b].key(), object);
+      }
+    }
+  }
+}
+
+/// InputError for a grasp or release of an object the scene lacks, or to a manipulator the
+/// robot lacks.
+void checkGraspNames(const StrategyGraph& graph, const GraspContext& context) {
+  for (const Node& node : graph.nodes) {
+    for (const Attachment& a : node.attach) {
+      if (context.holder_at_start.count(a.object) == 0)
+        throw InputError(a.where, "no object of that name in the scene", "attach", a.object);
+      const auto& m = context.manipulators;
+      if (std::find(m.begin(), m.end(), a.to) == m.end())
+        throw InputError(a.where, "no manipulator of that name in the robot", "attach", a.to);
+    }
+    for (const Detachment& d : node.detach) {
+      if (context.holder_at_start.count(d.object) == 0)
+        throw InputError(d.where, "no object of that name in the scene", "detach", d.object);
+    }
+  }
+}
+
+}  // namespace
+
+void checkGraspEvents(const StrategyGraph& graph, const GraspContext& context) {
+  checkGraspNames(graph, context);
+  const detail::Adjacency adjacency = detail::adjacencyOf(graph);
+  for (auto& [object, events] : graspEvents(graph)) {
+    // checkStructure fixed the order of one object's events: sort them by it
+    std::stable_sort(events.begin(), events.end(), [&](const GraspEvent& x, const GraspEvent& y) {
+      return x.node != y.node && detail::reachable(adjacency, x.node, true)[y.node];
+    });
+    bool held = !context.holder_at_start.at(object).empty();
+    for (const GraspEvent& e : events) {
+      if (e.attach && held)
+        throw InputError(e.where(), "grasps " + object + ", which is already held", "attach",
+                         object);
+      if (e.detach && !held)
+        throw InputError(e.where(), "releases " + object + ", which is not held", "detach", object);
+      held = e.attach != nullptr;
+    }
+  }
+}
+
 void checkStructure(const StrategyGraph& graph) {
   checkNodes(graph);
   for (const Arc& arc : graph.arcs) {
@@ -188,6 +277,7 @@ void checkStructure(const StrategyGraph& graph) {
   const detail::Adjacency adjacency = detail::adjacencyOf(graph);
   checkAcyclic(graph, adjacency);
   checkConnected(graph, adjacency);
+  checkGraspOrder(graph, adjacency);
 }
 
 std::string toShortString(const DomainConstraint& constraint) {

@@ -21,6 +21,7 @@ using yaml_io::readPair;
 using yaml_io::readPose;
 using yaml_io::readString;
 using yaml_io::requireOrdered;
+using yaml_io::requireSequence;
 
 class Loader;
 
@@ -157,9 +158,31 @@ std::vector<DomainConstraint> readConstraints(const Field& field) {
 
 // ---- nodes and arcs ---------------------------------------------------------------------
 
+/// A name in an attach, detach or contact pair: a non-empty string.
+std::string readName(const Field& field) {
+  std::string name = readString(field);
+  if (name.empty()) field.fail("empty name");
+  return name;
+}
+
+Attachment readAttachment(const Field& field) {
+  const MapReader map(field, {"object", "to"});
+  return {readName(map.required("object")), readName(map.required("to")), field.where()};
+}
+
+Detachment readDetachment(const Field& field) { return {readName(field), field.where()}; }
+
+ContactPair readContactPair(const Field& field) {
+  requireSequence(field, "a pair of names [A, B]");
+  if (field.value.size() != 2) field.fail("expected a pair of names [A, B]");
+  ContactPair pair{readName(field.element(0)), readName(field.element(1)), field.where()};
+  if (pair.first == pair.second) field.fail("a body cannot be in contact with itself");
+  return pair;
+}
+
 /// A node whose id must not be in `ids` yet (it is added).
 Node readNode(const Field& field, std::set<std::string>& ids) {
-  const MapReader map(field, {"id", "time", "constraints"});
+  const MapReader map(field, {"id", "time", "constraints", "attach", "detach"});
   Node node;
   node.where = field.where();
   const Field& id = map.required("id");
@@ -174,6 +197,12 @@ Node readNode(const Field& field, std::set<std::string>& ids) {
   }
   if (const Field* constraints = map.find("constraints")) {
     node.constraints = readConstraints(*constraints);
+  }
+  if (const Field* attach = map.find("attach")) {
+    node.attach = readList(*attach, "a list of {object, to}", readAttachment);
+  }
+  if (const Field* detach = map.find("detach")) {
+    node.detach = readList(*detach, "a list of object names", readDetachment);
   }
   return node;
 }
@@ -214,7 +243,8 @@ SubStrategy readSubStrategy(const Field& field, Loader& loader) {
 }
 
 Arc readArc(const Field& field, const std::vector<Node>& nodes, Loader& loader) {
-  const MapReader map(field, {"from", "to", "duration", "moving", "constraints", "strategy"});
+  const MapReader map(field, {"from", "to", "duration", "moving", "constraints", "strategy",
+                              "allowed_contacts", "contact_depth"});
   Arc arc;
   arc.where = field.where();
   arc.duration_where = arc.where;
@@ -233,6 +263,16 @@ Arc readArc(const Field& field, const std::vector<Node>& nodes, Loader& loader) 
   }
   if (const Field* strategy = map.find("strategy")) {
     arc.sub_strategy = readSubStrategy(*strategy, loader);
+  }
+  if (const Field* contacts = map.find("allowed_contacts")) {
+    arc.allowed_contacts = readList(*contacts, "a list of pairs [A, B]", readContactPair);
+  }
+  if (const Field* depth = map.find("contact_depth")) {
+    arc.contact_depth = yaml_io::readNumber(*depth);
+    if (!(arc.contact_depth >= 0 && arc.contact_depth <= 1)) {
+      depth->fail("contact_depth must lie in [0, 1] m");
+    }
+    if (arc.allowed_contacts.empty()) depth->fail("contact_depth without allowed_contacts");
   }
   return arc;
 }

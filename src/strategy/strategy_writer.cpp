@@ -99,6 +99,21 @@ void emitNode(YAML::Emitter& out, const Node& node) {
     emitIntervals(out, *node.window, "node window");
   }
   if (!node.constraints.empty()) emitConstraints(out, "constraints", node.constraints);
+  if (!node.attach.empty()) {
+    key(out, "attach");
+    out << YAML::BeginSeq;
+    for (const Attachment& a : node.attach) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "object" << YAML::Value << a.object
+          << YAML::Key << "to" << YAML::Value << a.to << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (!node.detach.empty()) {
+    key(out, "detach");
+    out << YAML::Flow << YAML::BeginSeq;
+    for (const Detachment& d : node.detach) out << d.object;
+    out << YAML::EndSeq;
+  }
   out << YAML::EndMap;
 }
 
@@ -126,6 +141,16 @@ void emitArc(YAML::Emitter& out, const Arc& arc, const fs::path& folder) {
   if (arc.sub_strategy) {
     key(out, "strategy");
     out << subStrategyPath(*arc.sub_strategy, folder);
+  }
+  if (!arc.allowed_contacts.empty()) {
+    key(out, "allowed_contacts");
+    out << YAML::Flow << YAML::BeginSeq;
+    for (const ContactPair& p : arc.allowed_contacts) {
+      out << YAML::BeginSeq << p.first << p.second << YAML::EndSeq;
+    }
+    out << YAML::EndSeq;
+    key(out, "contact_depth");
+    out << arc.contact_depth;
   }
   out << YAML::EndMap;
 }

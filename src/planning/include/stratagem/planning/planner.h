@@ -14,6 +14,9 @@
 
 #include "stratagem/core/interval_union.h"
 #include "stratagem/core/termination.h"
+#include "stratagem/robot/collision.h"
+#include "stratagem/robot/scene.h"
+#include "stratagem/strategy/strategy_graph.h"
 
 namespace stratagem::planning {
 
@@ -48,6 +51,18 @@ struct PlanStats {
   PlanStats& operator+=(const PlanStats& other);
 };
 
+/// The world one segment of a plan moves in, for a strategy that grasps, releases or allows
+/// contacts (StrategyGraph::changesWorld).
+struct PlanWorld {
+  /// The segment planned in it (windows absolute, as written); the world holds from its start
+  /// node's time to its target node's.
+  strategy::StrategyGraph segment;
+  /// The scene as the grasps and releases up to the segment's start left it: a grasped object
+  /// held at its pose in the TCP frame then, a released one standing where it was let go.
+  robot::Scene scene;
+  std::vector<robot::AllowedContact> contacts;  ///< what the segment's arcs let touch
+};
+
 /// The result of a solve.
 struct Plan {
   PlanStatus status = PlanStatus::kTimeout;  ///< how it ended
@@ -58,6 +73,9 @@ struct Plan {
   /// When solved: the proven tick of every node of the (expanded, unsplit) strategy, by id.
   std::map<std::string, Tick> node_ticks;
   PlanStats stats;  ///< what the solve did
+  /// When solved and the strategy changes its world: one per segment, in path order; empty
+  /// otherwise (the whole path moves in the scene it was planned in).
+  std::vector<PlanWorld> worlds;
   /// Whether a path was found.
   bool solved() const { return status == PlanStatus::kSolved; }
 };

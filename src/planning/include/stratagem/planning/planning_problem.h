@@ -90,10 +90,12 @@ class PlanningProblem {
   /// Compiles `strategy` (expanded: no sub-strategies; UsageError otherwise) for the robot in
   /// the scene from `start` (size dof). Throws InputError for a constraint that does not
   /// resolve against robot and scene (its file, line, key) and UsageError for bad parameters.
-  /// The start's validity is not judged here (the planners return kInvalidStart).
+  /// The start's validity is not judged here (the planners return kInvalidStart). `contacts`
+  /// may touch everywhere on the problem's path (a segment whose every arc allows them).
   PlanningProblem(const robot::RobotModel& robot, const robot::Scene& scene,
                   const strategy::StrategyGraph& strategy, Eigen::VectorXd start,
-                  const PlannerParameters& parameters);
+                  const PlannerParameters& parameters,
+                  const std::vector<robot::AllowedContact>& contacts = {});
   PlanningProblem(const PlanningProblem&) = delete;
   PlanningProblem& operator=(const PlanningProblem&) = delete;
 
@@ -128,7 +130,7 @@ class PlanningProblem {
   temporal::VarId targetVariable() const { return target_; }
   /// The configuration at t = 0.
   const Eigen::VectorXd& start() const { return start_; }
-  /// Collision geometry of robot, held objects and scene.
+  /// Collision geometry of robot, held objects and scene, with the allowed contacts.
   const robot::CollisionModel& collision() const { return collision_; }
   /// Per configuration index, the most it may move in one tick.
   const Eigen::VectorXd& stepLimits() const { return step_limits_; }

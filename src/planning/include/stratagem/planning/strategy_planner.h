@@ -13,6 +13,7 @@
 #include "stratagem/core/termination.h"
 #include "stratagem/planning/planner.h"
 #include "stratagem/planning/planning_problem.h"
+#include "stratagem/planning/shortcut.h"
 #include "stratagem/robot/robot_model.h"
 #include "stratagem/robot/scene.h"
 #include "stratagem/strategy/strategy_graph.h"
@@ -55,8 +56,27 @@ struct StrategyPlanOptions {
 /// Statuses as the planners'; a segment's kTemporallyInconsistent or kUnsupported ends the
 /// search at once, and the message names the segment. Throws InputError / UsageError as
 /// PlanningProblem does.
+///
+/// A strategy that grasps, releases or allows contacts (StrategyGraph::changesWorld) is also
+/// cut at every node where that changes, and each segment is planned in its own world: the
+/// scene as the grasps and releases before it left it (a grasped object keeps the pose in the
+/// TCP frame it has at the grasp, a released one stands where it was let go) and the contacts
+/// its arcs allow; the solved plan lists these worlds. InputError (at the attach, detach or
+/// allowed_contacts) for names that resolve to no object, manipulator, group or link, for a
+/// grasp of a held object or a release of one not held, for a grasp or release at a node some
+/// path from start to target bypasses, and for an arc that allows contacts beside another arc.
 Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
                   const strategy::StrategyGraph& expanded, const Eigen::VectorXd& start,
                   const StrategyPlanOptions& options, const Termination& termination);
+
+/// `solved` (a plan of planStrategy with worlds) shortened by shortcut() segment by segment,
+/// each in its own world between its start and target ticks (a shortcut cannot cross a grasp,
+/// a release or the end of an allowed contact), with `parameters` (those it was planned with).
+/// Returned unchanged when a node after the first segment has a window with a positive lower
+/// bound (shortening moves later nodes earlier, and could make them miss it).
+/// Pre-condition: solved.solved() and !solved.worlds.empty() (UsageError otherwise).
+Plan shortcutInWorlds(const robot::RobotModel& robot, const Plan& solved,
+                      const PlannerParameters& parameters, Rng& rng,
+                      const ShortcutOptions& options = {}, const Termination& termination = {});
 
 }  // namespace stratagem::planning

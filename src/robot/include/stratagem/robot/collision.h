@@ -45,13 +45,30 @@ struct CollisionBody {
   int shape_count = 0;      ///< number of collision shapes
 };
 
+/// Two sides that may touch or interpenetrate by at most `max_depth` (a strategy arc's
+/// `allowed_contacts`). A side names a manipulator or hand (the links its joints move: every
+/// link below one of them), a link, or a scene object.
+struct AllowedContact {
+  std::string first;        ///< one side
+  std::string second;       ///< the other side
+  double max_depth = 0.01;  ///< metres, >= 0
+};
+
+/// Whether `name` is something an AllowedContact may name: a manipulator, hand or link of the
+/// robot, or an object of the scene.
+bool namesContactSide(const RobotModel& robot, const Scene& scene, std::string_view name);
+
 /// The immutable collision model of a robot in a scene.
 class CollisionModel {
  public:
   /// Builds the model; runs validateScene(scene, robot) first (InputError at the scene line).
   /// Meshes are loaded (STL, DAE, ... via assimp; each file once) into OBBRSS bounding-volume
-  /// hierarchies; an unreadable or empty mesh throws InputError naming the file.
-  CollisionModel(const RobotModel& robot, const Scene& scene);
+  /// hierarchies; an unreadable or empty mesh throws InputError naming the file. A checked pair
+  /// between the two sides of an `allowed` contact counts as colliding only where it
+  /// interpenetrates deeper than that contact's max_depth (FCL's contact depth); UsageError
+  /// for a side namesContactSide refuses.
+  CollisionModel(const RobotModel& robot, const Scene& scene,
+                 const std::vector<AllowedContact>& allowed = {});
   /// The robot alone (self-collision only).
   explicit CollisionModel(const RobotModel& robot);
   ~CollisionModel();
@@ -66,6 +83,9 @@ class CollisionModel {
   std::optional<BodyId> findBody(std::string_view name) const;
   /// Whether the pair (a, b) is checked by inCollision / checkCollisions / minimumDistance.
   bool pairChecked(BodyId a, BodyId b) const;
+  /// How deep the pair (a, b) may interpenetrate without colliding, metres; negative when no
+  /// allowed contact covers it.
+  double allowedDepth(BodyId a, BodyId b) const;
   /// Number of checked body pairs.
   int checkedPairCount() const;
 
@@ -125,16 +145,17 @@ struct DistanceResult {
   BodyId b = -1;        ///< second body
 };
 
-/// Whether any checked pair is in contact at the link poses of `robot_data` (forwardKinematics
-/// must have run). Stops at the first contact. Narrow phase: FCL with libccd (its boolean GJK
-/// stops at the first separating direction: about twice as fast here as FCL's own GJK).
-/// Allocation: none of ours. FCL allocates two small support objects per narrow-phase test of a
-/// pair without a closed-form test (cylinder/cylinder, cylinder/box, mesh pairs), fits a bounding
-/// volume to the primitive of a mesh/primitive pair, and now and then rebuilds the broad-phase
-/// tree top-down (a vector of its leaves).
+/// Whether any checked pair is in contact (beyond its allowed depth) at the link poses of
+/// `robot_data` (forwardKinematics must have run). Stops at the first contact. Narrow phase: FCL
+/// with libccd (its boolean GJK stops at the first separating direction: about twice as fast here
+/// as FCL's own GJK). Allocation: none of ours. FCL allocates two small support objects per
+/// narrow-phase test of a pair without a closed-form test (cylinder/cylinder, cylinder/box, mesh
+/// pairs), fits a bounding volume to the primitive of a mesh/primitive pair, and now and then
+/// rebuilds the broad-phase tree top-down (a vector of its leaves).
 bool inCollision(const CollisionModel& model, CollisionData& data, const RobotData& robot_data);
 
-/// All colliding checked pairs and the minimum distance with its pair (slower: no early stop).
+/// All colliding checked pairs (beyond their allowed depth) and the minimum distance with its
+/// pair (slower: no early stop).
 CollisionReport checkCollisions(const CollisionModel& model, CollisionData& data,
                                 const RobotData& robot_data);
 

@@ -8,8 +8,9 @@
 
 namespace stratagem::strategy {
 
-/// The strategy split at its cut nodes: the nodes other than start and target that carry node
-/// constraints and lie on every start -> target path (dominators of the target). With cut nodes
+/// The strategy split at its cut nodes: the nodes other than start and target that lie on
+/// every start -> target path (dominators of the target) and carry node constraints, grasp or
+/// release an object, or begin or end an arc that allows contacts. With cut nodes
 /// c_1 ... c_k (in path order) the result is k + 1 segments; segment i runs from c_i to c_{i+1}
 /// (c_0 = start, c_{k+1} = target), holds the nodes reachable from c_i that reach c_{i+1}, in the
 /// original order between its start and target, and every arc between them; a cut node is the

@@ -5,6 +5,7 @@
 /// them (DESIGN.md).
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -70,11 +71,34 @@ struct DomainConstraint {
   SourceLocation where;                     ///< where the constraint is written
 };
 
+/// A grasp at a node (FORMATS.md "Grasp, release and allowed contacts"): from the node's time
+/// on, `object` moves with manipulator `to`'s TCP at the relative pose it has at that time.
+struct Attachment {
+  std::string object;    ///< a scene object
+  std::string to;        ///< a manipulator
+  SourceLocation where;  ///< where the attachment is written
+};
+
+/// A release at a node: from the node's time on, `object` stays where it is (a fixed obstacle).
+struct Detachment {
+  std::string object;    ///< a scene object
+  SourceLocation where;  ///< where the detachment is written
+};
+
+/// Two bodies an arc lets touch: each a group (its links), a link or a scene object.
+struct ContactPair {
+  std::string first;     ///< one side
+  std::string second;    ///< the other side
+  SourceLocation where;  ///< where the pair is written
+};
+
 /// A time point x_i of the strategy.
 struct Node {
   std::string id;                   ///< unique name of the node
   std::optional<TimeUnion> window;  ///< absolute window(s) of t_i, seconds (start at t = 0)
   std::vector<DomainConstraint> constraints;  ///< conjunction that holds at t_i
+  std::vector<Attachment> attach;             ///< objects grasped at t_i
+  std::vector<Detachment> detach;             ///< objects released at t_i
   SourceLocation where;                       ///< where the node is written
   SourceLocation window_where;                ///< where its window is written (if it has one)
 };
@@ -99,8 +123,11 @@ struct Arc {
   std::optional<std::vector<std::string>> moving;
   std::vector<DomainConstraint> constraints;  ///< conjunction over [t_from, t_to]
   std::optional<SubStrategy> sub_strategy;    ///< set when the arc is a whole strategy
-  SourceLocation where;                       ///< where the arc is written
-  SourceLocation duration_where;              ///< where its duration is written (else `where`)
+  /// Pairs that may touch or interpenetrate over [t_from, t_to], by at most contact_depth.
+  std::vector<ContactPair> allowed_contacts;
+  double contact_depth = 0.01;    ///< metres, >= 0 (FORMATS.md's default, 1 cm)
+  SourceLocation where;           ///< where the arc is written
+  SourceLocation duration_where;  ///< where its duration is written (else `where`)
 };
 
 /// A conditional arc: taken only during execution, instantaneous; when execution stops at
@@ -134,14 +161,31 @@ struct StrategyGraph {
   std::optional<std::size_t> nodeIndex(std::string_view id) const;
   /// Whether some arc is a sub-strategy (the graph is not yet expanded).
   bool hasSubStrategies() const;
+  /// Whether some node grasps or releases an object, or some arc allows contacts: the world
+  /// the robot moves in changes along the strategy.
+  bool changesWorld() const;
 };
 
 /// Checks what every strategy graph must satisfy, and throws InputError at the offending
 /// node or arc otherwise: at least 2 nodes, unique node ids, arcs and conditional arcs between
 /// defined nodes, and arcs (conditional ones excluded) forming a DAG in which every node is
-/// reachable from the start and reaches the target. loadStrategy calls it; call it on graphs
-/// built in code.
+/// reachable from the start and reaches the target, and grasps and releases of one object at
+/// nodes whose order the arcs fix. loadStrategy calls it; call it on graphs built in code.
 void checkStructure(const StrategyGraph& graph);
+
+/// What a strategy's grasps and releases are checked against: every scene object with the
+/// manipulator holding it at the start (empty for a fixed one), and the manipulator names.
+struct GraspContext {
+  std::map<std::string, std::string> holder_at_start;  ///< object -> holder ("" when fixed)
+  std::vector<std::string> manipulators;               ///< names a grasp may be to
+};
+
+/// Checks the grasps and releases of a strategy against the objects and manipulators of robot
+/// and scene, and throws InputError at the offending attach or detach (key "attach" or
+/// "detach", value the object or manipulator) for an unknown object or manipulator, and a
+/// grasp of an object already held or a release of one not held, following each object's
+/// events in the order the graph fixes. Pre-condition: the graph passes checkStructure.
+void checkGraspEvents(const StrategyGraph& graph, const GraspContext& context);
 
 /// A short one-line form of a constraint for figures and messages, e.g.
 /// "Bottle.opening position ∈ cyl@Cup.opening r[0,0.03] z[0.02,0.12]" or
