@@ -1,32 +1,24 @@
-# Experiment C (paper, sections V.A and VIII.C, fig. 2): grasping a small object using force values,
-# on the second robot (data/robots/arm6_ft_hand.yaml): a 6-DOF arm with TCP H1, a wrist
-# force-torque sensor F1 and a three-finger hand G1 (spread, then the inner joints of F1, F2, F3)
-# whose fingertips are the manipulators Tip1-Tip3 (centres of the 9 mm fingertip spheres). Scene:
-# data/scenes/table_grasp.yaml, an 8 x 5 x 5 cm block on a table, right below the start.
+# Experiment C (paper, sections V.A and VIII.C, fig. 2): grasping an object using force values, on
+# the second robot (data/robots/arm6_ft_hand.yaml): a 6-DOF arm with TCP H1, a wrist force-torque
+# sensor F1 and a three-finger hand G1 (spread, then the inner joints of F1, F2, F3) whose fingertips
+# are the manipulators Tip1-Tip3 (centres of the 9 mm fingertip spheres). Scene:
+# data/scenes/table_grasp.yaml, a block 5 cm wide and 12 cm tall standing on a table below the start.
 #
-# What it models: the hand goes above the block, pointing down, with F3 and F1/F2 on either side
-# of the block's 5 cm width (H1's orientation within 2 deg of the frame Block.grip); descends
-# straight down (TCP in a 4 mm cylinder about the block's vertical axis) until the wrist force
-# exceeds a threshold; closes the fingers, spread kept, while the fingertips keep their distance
-# to the table top; lifts the hand straight up, fingers held closed. The two conditional arcs are
-# the branch at descend_done: a reaction force of more than 5 N (world z) goes on to grasp
-# (priority 1); otherwise back above the object to descend again (priority 0; our reading of
-# fig. 2).
-# Conditional arcs are only taken during execution: the planner plans the nominal path
-# descend_done -> grasp through the settle arc.
+# What it models: the hand goes above the block, pointing down, with F3 and F1/F2 on either side of
+# the block's 5 cm width (H1's orientation within 2 deg of the frame Block.grip); descends straight
+# down (TCP in a 4 mm cylinder about the block's vertical axis) until the palm's finger knuckles press
+# on the block's top; closes the fingers until their tips press on the block's faces, the spread
+# kept and the fingertips above the table top; grasps the block; lifts it at least 10 cm, upright,
+# fingers held closed. The two conditional arcs are the branch at descend_done: a reaction force of
+# more than 5 N (world z) goes on to grasp (priority 1); otherwise back above the object to descend
+# again (priority 0; our reading of fig. 2). Conditional arcs are only taken during execution: the
+# planner plans the nominal path descend_done -> grasp through the settle arc.
 #
-# Where it departs from the paper (the planner and the validator have no contact model, so any
-# touch between the robot and the block or the table is a collision):
-# - The descent stops in a fixed height window (TCP 15-25 mm above the block top, the fingertip
-#   spheres 1-2 cm above the table top, beside the block's faces), standing for the height at
-#   which the force threshold would be reached; the force condition is only evaluated at execution.
-# - The fingers do not squeeze the block: they end at 64-70 deg, short of contact (the fingertips
-#   about 0.5-2 cm from its faces). The closing is not a fixed precalculated motion (the paper's
-#   "Grasp" sub-strategy): on the way the fingers may move anywhere collision-free within their
-#   limits (so also closer to the block), the spread held at 0 and the fingertips above the table.
-# - The Block stays a fixed obstacle of the scene, not held: the lift is the hand's (TCP at least
-#   10 cm above its highest grasp height, in the Block.top frame); the block stays on the table.
-# - Units here: metres, seconds, degrees, newtons (the paper's figures use mm and ms).
+# Contacts stand for forces: the planner and the validator have no force model, so the touch that
+# makes the wrist force exceed the threshold is an allowed contact that ends the descent 1-4 mm deep
+# in the block's top (the knuckles' faces lie 39 mm behind the TCP), and the squeeze is the fingertip
+# spheres 0-4 mm deep in its faces. The force condition itself is evaluated at execution only.
+# Units here: metres, seconds, degrees, newtons (the paper's figures use mm and ms).
 strategy: force_grasp
 robot: ../robots/arm6_ft_hand.yaml
 scene: ../scenes/table_grasp.yaml
@@ -38,20 +30,25 @@ nodes:
          region: {type: cylinder, frame: Block.top, radius: [0, 0.004], z: [0.10, 0.25]}}
       - {object: H1, quantity: orientation,
          region: {type: box, frame: Block.grip, min_deg: [-2, -2, -2], max_deg: [2, 2, 2]}}
-  - id: descend_done                # the expected contact height
+  - id: descend_done                # the knuckles pressed on the block's top: the contact force
     constraints:
       - {object: H1, quantity: position,
-         region: {type: cylinder, frame: Block.top, radius: [0, 0.004], z: [0.015, 0.025]}}
+         region: {type: cylinder, frame: Block.top, radius: [0, 0.004], z: [-0.043, -0.040]}}
   - id: grasp
-  - id: grasped                     # fingers closed near the block's faces, spread unchanged
+  - id: grasped                     # the fingertips pressed on the block's faces, F3 opposite F1/F2
     constraints:
-      - {object: G1, quantity: joints,
-         region: {type: box, min_deg: [0, 64, 64, 64], max_deg: [0, 70, 70, 70]}}
-  - id: end                         # the hand lifted at least 10 cm above its grasp height
+      - {object: Tip1, quantity: position,
+         region: {type: box, frame: Block.grip, min: [0.030, -0.04, 0.0], max: [0.034, 0.04, 0.12]}}
+      - {object: Tip2, quantity: position,
+         region: {type: box, frame: Block.grip, min: [0.030, -0.04, 0.0], max: [0.034, 0.04, 0.12]}}
+      - {object: Tip3, quantity: position,
+         region: {type: box, frame: Block.grip, min: [-0.034, -0.04, 0.0], max: [-0.030, 0.04, 0.12]}}
+    attach: [{object: Block, to: H1}]
+  - id: end                         # the block lifted at least 10 cm off the table
     time: [0, 40]
     constraints:
-      - {object: H1, quantity: position,
-         region: {type: cylinder, frame: Block.top, radius: [0, 0.004], z: [0.125, 0.30]}}
+      - {object: Block, quantity: position,
+         region: {type: box, frame: Table.top, min: [-.inf, -.inf, 0.16], max: [.inf, .inf, 0.40]}}
 arcs:
   - from: start                     # move above the object, hand open
     to: above_object
@@ -63,14 +60,18 @@ arcs:
     moving: [H1]
     constraints:
       - {object: H1, quantity: position,
-         region: {type: cylinder, frame: Block.top, radius: [0, 0.004], z: [0.015, 0.25]}}
+         region: {type: cylinder, frame: Block.top, radius: [0, 0.004], z: [-0.043, 0.25]}}
       - {object: H1, quantity: orientation,
          region: {type: box, frame: Block.grip, min_deg: [-2, -2, -2], max_deg: [2, 2, 2]}}
+    allowed_contacts: [[H1, Block]]
+    contact_depth: 0.006
   - from: descend_done              # settle: nothing moves
     to: grasp
     duration: [0, 0.5]
     moving: []
-  - from: grasp                     # close the fingers, fingertips above the table top
+    allowed_contacts: [[H1, Block]]
+    contact_depth: 0.006
+  - from: grasp                     # close the fingers onto the faces, fingertips above the table top
     to: grasped
     duration: [0.5, 5]
     moving: [G1]
@@ -83,15 +84,16 @@ arcs:
          region: {type: box, frame: Table.top, min: [-.inf, -.inf, 0.012], max: [.inf, .inf, .inf]}}
       - {object: Tip3, quantity: position,
          region: {type: box, frame: Table.top, min: [-.inf, -.inf, 0.012], max: [.inf, .inf, .inf]}}
-  - from: grasped                   # lift straight up, fingers closed, the hand still pointing down
+    allowed_contacts: [[H1, Block]]
+    contact_depth: 0.006
+  - from: grasped                   # lift, fingers closed, the block upright
     to: end
     duration: [0.5, 5]
     moving: [H1]
     constraints:
-      - {object: H1, quantity: position,
-         region: {type: cylinder, frame: Block.top, radius: [0, 0.004], z: [0.015, 0.30]}}
-      - {object: H1, quantity: orientation,
-         region: {type: box, frame: Block.grip, min_deg: [-2, -2, -2], max_deg: [2, 2, 2]}}
+      - {object: Block, quantity: axis_z, region: {type: cone, frame: world, half_angle_deg: [0, 10]}}
+    allowed_contacts: [[Block, Table]]   # it stands on the table when the lift begins
+    contact_depth: 0.001
 conditional_arcs:
   - from: descend_done              # contact: a reaction force of more than 5 N, upwards
     to: grasp

@@ -81,14 +81,18 @@ int runPlan(const PlanOptions& options) {
   planning::Plan final_plan = plan;
   if (options.shortcut) {
     Rng rng(options.parameters.seed);
-    final_plan =
-        planning::shortcut(whole, plan, rng, {}, Termination::timeBudget(options.budget_s));
+    const Termination termination = Termination::timeBudget(options.budget_s);
+    final_plan = plan.worlds.empty()
+                     ? planning::shortcut(whole, plan, rng, {}, termination)
+                     : planning::shortcutInWorlds(robot, plan, options.parameters, rng, {},
+                                                  termination);
   }
   planning::TimeOptions time_options;
   time_options.acceleration_limits = {options.acceleration};
-  const auto timed = options.retime ? planning::parameterizeTime(whole, final_plan, time_options)
-                                    : planning::TimeParameterization{
-                                          planning::toTimedPath(final_plan), false, "--no-retime"};
+  auto timed = options.retime ? planning::parameterizeTime(whole, final_plan, time_options)
+                              : planning::TimeParameterization{planning::toTimedPath(final_plan),
+                                                               false, "--no-retime"};
+  if (!plan.worlds.empty()) planning::addObjectPoses(robot, plan.worlds, timed.path);
   const std::filesystem::path output = options.output.empty()
                                            ? std::filesystem::path(loaded.name + ".trajectory.json")
                                            : options.output;

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <set>
 
 #include "stratagem/core/error.h"
 #include "stratagem/planning/ompl_projected_planner.h"
 #include "stratagem/planning/tdcsp_rrt.h"
+#include "stratagem/robot/frames.h"
 #include "stratagem/robot/kinematics.h"
 #include "stratagem/strategy/decomposition.h"
 #include "stratagem/strategy/temporal_mapping.h"
@@ -325,6 +327,32 @@ Plan shortcutInWorlds(const robot::RobotModel& robot, const Plan& solved,
     whole.stats += shorter.stats;
   }
   return whole;
+}
+
+void addObjectPoses(const robot::RobotModel& robot, const std::vector<PlanWorld>& worlds,
+                    TimedPath& path) {
+  std::set<std::string> moved;
+  for (const PlanWorld& world : worlds) {
+    for (const strategy::Node& node : world.segment.nodes) {
+      for (const auto& a : node.attach) moved.insert(a.object);
+      for (const auto& d : node.detach) moved.insert(d.object);
+    }
+  }
+  path.objects.assign(path.times.size(), {});
+  if (moved.empty()) return;
+  robot::RobotData data(robot);
+  std::size_t k = 0;  // the world at the current time
+  for (std::size_t i = 0; i < path.times.size(); ++i) {
+    while (k + 1 < worlds.size() &&
+           path.node_times.at(worlds[k + 1].segment.start().id) <= path.times[i]) {
+      ++k;
+    }
+    robot::forwardKinematics(robot, data, path.configurations[i]);
+    for (const std::string& name : moved) {
+      const robot::SceneObject& object = *worlds[k].scene.findObject(name);
+      path.objects[i][name] = robot::framePose(data, robot::objectFrame(robot, object));
+    }
+  }
 }
 
 }  // namespace stratagem::planning

@@ -15,6 +15,16 @@ std::string trajectoryJson(const TimedPath& path, const std::string& strategy,
     const Eigen::VectorXd& q = path.configurations[i];
     points.push_back(
         {{"t", path.times[i]}, {"q", std::vector<double>(q.data(), q.data() + q.size())}});
+    if (i < path.objects.size() && !path.objects[i].empty()) {
+      Json objects = Json::object();
+      for (const auto& [name, pose] : path.objects[i]) {
+        const Eigen::Vector3d xyz = pose.translation();
+        const Eigen::Quaterniond r(pose.linear());
+        objects[name] = {{"xyz", {xyz.x(), xyz.y(), xyz.z()}},
+                         {"quat_wxyz", {r.w(), r.x(), r.y(), r.z()}}};
+      }
+      points.back()["objects"] = objects;
+    }
   }
   Json node_times = Json::object();
   for (const auto& [id, t] : path.node_times) node_times[id] = t;

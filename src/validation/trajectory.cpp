@@ -1,6 +1,7 @@
 #include "stratagem/validation/trajectory.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -55,6 +56,34 @@ std::vector<std::string> readJointNames(const Json& root, const robot::RobotMode
   return result;
 }
 
+/// `size` finite numbers of the array `name` of `value`.
+std::vector<double> readVector(const Json& value, const std::string& name, std::size_t size,
+                               const std::string& key, const std::string& file) {
+  const Json& array = member(value, name, key, Json::value_t::array, file);
+  if (array.size() != size)
+    fail(file, "expected " + std::to_string(size) + " numbers", key + "." + name);
+  std::vector<double> numbers;
+  for (std::size_t i = 0; i < size; ++i) {
+    numbers.push_back(number(array[i], key + "." + name + "[" + std::to_string(i) + "]", file));
+    if (!std::isfinite(numbers.back()))
+      fail(file, "expected a finite number", key + "." + name + "[" + std::to_string(i) + "]");
+  }
+  return numbers;
+}
+
+/// A pose {"xyz": [3], "quat_wxyz": [4]} (the quaternion normalised).
+Eigen::Isometry3d readPose(const Json& value, const std::string& key, const std::string& file) {
+  if (!value.is_object()) fail(file, "expected an object with xyz and quat_wxyz", key);
+  const std::vector<double> xyz = readVector(value, "xyz", 3, key, file);
+  const std::vector<double> wxyz = readVector(value, "quat_wxyz", 4, key, file);
+  Eigen::Quaterniond rotation(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+  if (!(rotation.norm() > 1e-9)) fail(file, "a quaternion of norm 0", key + ".quat_wxyz");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = rotation.normalized().toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+  return pose;
+}
+
 TrajectoryPoint readPoint(const Json& value, const std::string& key, int dof,
                           const std::string& file) {
   if (!value.is_object()) fail(file, "expected an object", key);
@@ -67,6 +96,12 @@ TrajectoryPoint readPoint(const Json& value, const std::string& key, int dof,
   point.q.resize(dof);
   for (int j = 0; j < dof; ++j)
     point.q[j] = number(q[j], key + ".q[" + std::to_string(j) + "]", file);
+  if (const auto objects = value.find("objects"); objects != value.end()) {
+    if (!objects->is_object()) fail(file, "expected an object", key + ".objects");
+    for (const auto& [name, pose] : objects->items()) {
+      point.objects[name] = readPose(pose, key + ".objects." + name, file);
+    }
+  }
   return point;
 }
 

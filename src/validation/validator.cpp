@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 
 #include "stratagem/constraints/domain_constraint.h"
 #include "stratagem/core/error.h"
 #include "stratagem/robot/collision.h"
+#include "stratagem/robot/frames.h"
 #include "stratagem/robot/kinematics.h"
 #include "stratagem/validation/constraint_conversion.h"
 
@@ -101,6 +104,107 @@ std::vector<Span> makeSpans(const strategy::StrategyGraph& strategy, const robot
     spans.push_back(std::move(span));
   }
   return spans;
+}
+
+/// The world from time `from` on: the scene as the grasps and releases before left it, and the
+/// strategy's nodes and arcs with their constraints resolved in it.
+struct World {
+  double from = 0;           ///< seconds
+  robot::Scene scene;        ///< objects held and standing from `from` on
+  std::vector<Span> spans;   ///< nodes then arcs, in the strategy's order
+  std::string since;         ///< "" or the node whose grasps and releases began it
+};
+
+/// An arc that lets pairs touch, over its span.
+struct ContactSpan {
+  double from = 0;                                ///< seconds
+  double to = 0;                                  ///< seconds
+  std::vector<robot::AllowedContact> contacts;   ///< its pairs with its depth
+};
+
+robot::SceneObject& sceneObject(robot::Scene& scene, const std::string& name) {
+  return *std::find_if(scene.objects.begin(), scene.objects.end(),
+                       [&](const robot::SceneObject& o) { return o.name == name; });
+}
+
+/// The world pose of manipulator `name`'s TCP at the link poses of `data`.
+Eigen::Isometry3d tcpPose(const robot::RobotModel& robot, const robot::RobotData& data,
+                          const std::string& name) {
+  const robot::Manipulator& m = *robot.findManipulator(name);
+  return data.link_poses[m.tip] * m.tcp;
+}
+
+/// `scene` after the releases and grasps of `node` with the robot at q.
+robot::Scene sceneAfter(const robot::RobotModel& robot, robot::Scene scene,
+                        const strategy::Node& node, const Eigen::VectorXd& q) {
+  robot::RobotData data(robot);
+  robot::forwardKinematics(robot, data, q);
+  for (const auto& release : node.detach) {
+    robot::SceneObject& object = sceneObject(scene, release.object);
+    object.pose = tcpPose(robot, data, *object.held_by) * object.grasp;
+    object.held_by.reset();
+  }
+  for (const auto& grasp : node.attach) {
+    robot::SceneObject& object = sceneObject(scene, grasp.object);
+    object.grasp = tcpPose(robot, data, grasp.to).inverse() * object.pose;
+    object.held_by = grasp.to;
+  }
+  return scene;
+}
+
+/// The worlds in time order: the given scene from the start, and a new one at every node
+/// time where some node grasps or releases (nodes at one time in the strategy's order).
+std::vector<World> makeWorlds(const strategy::StrategyGraph& strategy,
+                              const robot::RobotModel& robot, const robot::Scene& scene,
+                              const Trajectory& trajectory, std::vector<std::string>& skipped) {
+  std::vector<const strategy::Node*> events;
+  for (const auto& node : strategy.nodes)
+    if (!node.attach.empty() || !node.detach.empty()) events.push_back(&node);
+  std::stable_sort(events.begin(), events.end(), [&](const auto* a, const auto* b) {
+    return nodeTime(trajectory, a->id) < nodeTime(trajectory, b->id);
+  });
+  std::vector<World> worlds{{trajectory.points.front().t, scene, {}, ""}};
+  for (const strategy::Node* node : events) {
+    const double t = nodeTime(trajectory, node->id);
+    worlds.push_back({t, sceneAfter(robot, worlds.back().scene, *node, trajectory.at(t)), {},
+                      node->id});
+  }
+  for (std::size_t k = 0; k < worlds.size(); ++k) {
+    std::vector<std::string> ignored;
+    worlds[k].spans =
+        makeSpans(strategy, robot, worlds[k].scene, trajectory, k == 0 ? skipped : ignored);
+  }
+  return worlds;
+}
+
+std::vector<ContactSpan> makeContactSpans(const strategy::StrategyGraph& strategy,
+                                          const Trajectory& trajectory) {
+  std::vector<ContactSpan> spans;
+  for (const auto& arc : strategy.arcs) {
+    if (arc.allowed_contacts.empty()) continue;
+    ContactSpan span{nodeTime(trajectory, arc.from), nodeTime(trajectory, arc.to), {}};
+    for (const auto& pair : arc.allowed_contacts)
+      span.contacts.push_back({pair.first, pair.second, arc.contact_depth});
+    spans.push_back(std::move(span));
+  }
+  return spans;
+}
+
+/// InputError for grasps, releases or allowed contacts that name nothing of robot and scene,
+/// or grasp a held object or release one not held.
+void checkWorldNames(const strategy::StrategyGraph& strategy, const robot::RobotModel& robot,
+                     const robot::Scene& scene) {
+  strategy::GraspContext context;
+  for (const auto& object : scene.objects)
+    context.holder_at_start[object.name] = object.held_by.value_or("");
+  for (const auto& m : robot.manipulators()) context.manipulators.push_back(m.name);
+  strategy::checkGraspEvents(strategy, context);
+  for (const auto& arc : strategy.arcs)
+    for (const auto& pair : arc.allowed_contacts)
+      for (const std::string* side : {&pair.first, &pair.second})
+        if (!robot::namesContactSide(robot, scene, *side))
+          throw InputError(pair.where, "no group, link or object of that name",
+                           "allowed_contacts", *side);
 }
 
 /// Node times outside the trajectory, windows and durations, in the strategy's order.
@@ -211,10 +315,13 @@ int segmentSteps(const robot::RobotModel& robot, const std::vector<double>& reac
 
 /// Dense sample times over the trajectory with the node times added, sorted, without
 /// duplicates closer than the tolerance.
-std::vector<double> sampleTimes(const robot::RobotModel& robot, const robot::Scene& scene,
-                                const Trajectory& trajectory, const std::vector<Span>& spans,
-                                const ValidationOptions& options) {
-  const std::vector<double> reach = motionReach(robot, scene);
+std::vector<double> sampleTimes(const robot::RobotModel& robot, const std::vector<World>& worlds,
+                                const Trajectory& trajectory, const ValidationOptions& options) {
+  std::vector<double> reach(robot.dof(), 0.0);  // the largest over the worlds' held objects
+  for (const World& world : worlds) {
+    const std::vector<double> own = motionReach(robot, world.scene);
+    for (int i = 0; i < robot.dof(); ++i) reach[i] = std::max(reach[i], own[i]);
+  }
   std::vector<double> times;
   const auto& points = trajectory.points;
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
@@ -223,7 +330,7 @@ std::vector<double> sampleTimes(const robot::RobotModel& robot, const robot::Sce
       times.push_back(points[k].t + (points[k + 1].t - points[k].t) * s / n);
   }
   times.push_back(points.back().t);
-  for (const auto& span : spans)
+  for (const auto& span : worlds.front().spans)
     if (span.from == span.to) times.push_back(span.from);
   std::sort(times.begin(), times.end());
   const double tolerance = options.time_tolerance_s;
@@ -238,18 +345,26 @@ const std::string& jointName(const robot::RobotModel& robot, int i) {
   return robot.joints()[robot.activeJoints()[i]].name;
 }
 
+/// A collision model of one world with the contacts of some arcs allowed, and its buffers.
+struct CollisionWorld {
+  CollisionWorld(const robot::RobotModel& robot, const robot::Scene& scene,
+                 const std::vector<robot::AllowedContact>& contacts)
+      : model(robot, scene, contacts), data(model) {}
+  robot::CollisionModel model;  ///< geometry and checked pairs
+  robot::CollisionData data;    ///< per-query buffers
+};
+
 /// The check of one sample: limits, collisions, then per span containing it the held-still
-/// joints and the constraints.
+/// joints and the constraints, in the world of the sample's time.
 class SampleChecker {
  public:
-  SampleChecker(const robot::RobotModel& robot, const robot::Scene& scene,
-                const std::vector<Span>& spans, const ValidationOptions& options)
+  SampleChecker(const robot::RobotModel& robot, const std::vector<World>& worlds,
+                const std::vector<ContactSpan>& contacts, const ValidationOptions& options)
       : robot_(robot),
-        collision_(robot, scene),
-        collision_data_(collision_),
         data_(robot),
         workspace_(robot),
-        spans_(spans),
+        worlds_(worlds),
+        contacts_(contacts),
         options_(options) {}
 
   /// The first violation at (t, q); previous is the sample before, or null at the first one.
@@ -257,10 +372,11 @@ class SampleChecker {
                                  const Eigen::VectorXd* previous, double dt) {
     if (auto v = checkLimits(t, q)) return v;
     robot::forwardKinematics(robot_, data_, q);
-    if (auto v = checkCollision(t)) return v;
+    const std::size_t world = worldAt(t);
+    if (auto v = checkCollision(t, world)) return v;
     const constraints::EvaluationContext context{previous, previous ? dt : 0.0, {}};
     const double tolerance = options_.time_tolerance_s;
-    for (const auto& span : spans_) {
+    for (const auto& span : worlds_[world].spans) {
       if (t < span.from - tolerance || t > span.to + tolerance) continue;
       if (auto v = checkHeld(t, span, q)) return v;
       for (const auto& c : span.checked)
@@ -270,6 +386,13 @@ class SampleChecker {
   }
 
  private:
+  /// The world of time t: the last one begun at or before it.
+  std::size_t worldAt(double t) const {
+    std::size_t k = 0;
+    while (k + 1 < worlds_.size() && worlds_[k + 1].from <= t + options_.time_tolerance_s) ++k;
+    return k;
+  }
+
   std::optional<Violation> checkLimits(double t, const Eigen::VectorXd& q) const {
     for (int j = 0; j < robot_.dof(); ++j) {
       const double over = std::max(robot_.lowerLimits()[j] - q[j], q[j] - robot_.upperLimits()[j]);
@@ -290,10 +413,25 @@ class SampleChecker {
     return std::nullopt;
   }
 
-  std::optional<Violation> checkCollision(double t) {
-    if (!robot::inCollision(collision_, collision_data_, data_)) return std::nullopt;
+  /// The collision model of `world` with the contacts of the arcs that cover t allowed.
+  CollisionWorld& collisionAt(double t, std::size_t world) {
+    std::vector<bool> active;
+    std::vector<robot::AllowedContact> allowed;
+    const double tolerance = options_.time_tolerance_s;
+    for (const ContactSpan& span : contacts_) {
+      active.push_back(t >= span.from - tolerance && t <= span.to + tolerance);
+      if (active.back()) allowed.insert(allowed.end(), span.contacts.begin(), span.contacts.end());
+    }
+    auto& slot = collision_[{world, active}];
+    if (!slot) slot = std::make_unique<CollisionWorld>(robot_, worlds_[world].scene, allowed);
+    return *slot;
+  }
+
+  std::optional<Violation> checkCollision(double t, std::size_t world) {
+    CollisionWorld& collision = collisionAt(t, world);
+    if (!robot::inCollision(collision.model, collision.data, data_)) return std::nullopt;
     const robot::CollisionReport report =
-        robot::checkCollisions(collision_, collision_data_, data_);
+        robot::checkCollisions(collision.model, collision.data, data_);
     const auto& pair = report.colliding.front();
     return Violation{ViolationKind::kCollision, t, "",
                      "collision " + pair.name_a + " <-> " + pair.name_b, 0.0};
@@ -310,13 +448,46 @@ class SampleChecker {
   }
 
   const robot::RobotModel& robot_;
-  robot::CollisionModel collision_;
-  robot::CollisionData collision_data_;
   robot::RobotData data_;
   constraints::ConstraintWorkspace workspace_;
-  const std::vector<Span>& spans_;
+  const std::vector<World>& worlds_;
+  const std::vector<ContactSpan>& contacts_;
   ValidationOptions options_;
+  /// By world and which contact spans are active.
+  std::map<std::pair<std::size_t, std::vector<bool>>, std::unique_ptr<CollisionWorld>> collision_;
 };
+
+/// The first recorded object pose (TrajectoryPoint::objects) that differs from the one the
+/// worlds derive from the trajectory: a released object that moves, a held one that moves in
+/// its holder's grasp, or an object recorded that the scene lacks.
+std::optional<Violation> checkObjectPoses(const robot::RobotModel& robot,
+                                          const std::vector<World>& worlds,
+                                          const Trajectory& trajectory,
+                                          const ValidationOptions& options) {
+  robot::RobotData data(robot);
+  std::size_t k = 0;
+  for (const TrajectoryPoint& point : trajectory.points) {
+    if (point.objects.empty()) continue;
+    while (k + 1 < worlds.size() && worlds[k + 1].from <= point.t + options.time_tolerance_s) ++k;
+    robot::forwardKinematics(robot, data, point.q);
+    for (const auto& [name, recorded] : point.objects) {
+      const robot::SceneObject* object = worlds[k].scene.findObject(name);
+      if (object == nullptr)
+        return Violation{ViolationKind::kObjectPose, point.t, "", "object " + name + " recorded",
+                         0.0};
+      const Eigen::Isometry3d derived = robot::framePose(data, robot::objectFrame(robot, *object));
+      const double moved = (derived.translation() - recorded.translation()).norm() +
+                           Eigen::AngleAxisd(derived.linear().transpose() * recorded.linear()).angle();
+      if (moved <= options.object_pose_tolerance) continue;
+      const std::string since = worlds[k].since.empty() ? "" : " since node " + worlds[k].since;
+      const std::string what = object->held_by
+                                   ? name + " moved in the grasp of " + *object->held_by + since
+                                   : name + " moved while standing" + since;
+      return Violation{ViolationKind::kObjectPose, point.t, "", what, moved};
+    }
+  }
+  return std::nullopt;
+}
 
 /// The velocity limits of the trajectory's segments, checked in time order.
 class VelocityChecker {
@@ -372,6 +543,8 @@ std::string toString(ViolationKind kind) {
       return "held_still";
     case ViolationKind::kVelocityLimit:
       return "velocity_limit";
+    case ViolationKind::kObjectPose:
+      return "object_pose";
   }
   return "unknown";
 }
@@ -382,14 +555,17 @@ ValidationReport validate(const strategy::StrategyGraph& strategy, const robot::
   if (strategy.hasSubStrategies()) throw UsageError("validate needs an expanded strategy");
   if (trajectory.points.empty()) throw UsageError("validate needs a trajectory with points");
   ValidationReport report;
-  const std::vector<Span> spans = makeSpans(strategy, robot, scene, trajectory, report.skipped);
+  if (strategy.changesWorld()) checkWorldNames(strategy, robot, scene);
+  const std::vector<World> worlds = makeWorlds(strategy, robot, scene, trajectory, report.skipped);
+  const std::vector<ContactSpan> contacts = makeContactSpans(strategy, trajectory);
   report.violation = checkTimes(strategy, trajectory, options.time_tolerance_s);
+  if (!report.violation) report.violation = checkObjectPoses(robot, worlds, trajectory, options);
   if (report.violation) return report;
-  SampleChecker checker(robot, scene, spans, options);
+  SampleChecker checker(robot, worlds, contacts, options);
   VelocityChecker velocities(robot, trajectory, options);
   Eigen::VectorXd previous;
   double previous_t = 0;
-  for (const double t : sampleTimes(robot, scene, trajectory, spans, options)) {
+  for (const double t : sampleTimes(robot, worlds, trajectory, options)) {
     const Eigen::VectorXd q = trajectory.at(t);
     report.violation =
         checker.check(t, q, report.samples > 0 ? &previous : nullptr, t - previous_t);

@@ -6,6 +6,7 @@
 /// exceptions (DESIGN.md).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -86,6 +87,9 @@ struct TimedPath {
   std::vector<double> times;                    ///< seconds, strictly increasing, first 0
   std::vector<Eigen::VectorXd> configurations;  ///< one per time
   std::map<std::string, double> node_times;     ///< node id -> seconds
+  /// Per time, the world poses of the objects the strategy grasps or releases (addObjectPoses);
+  /// empty when it has none.
+  std::vector<std::map<std::string, Eigen::Isometry3d>> objects;
 };
 
 /// The plan's path at its ticks (time k * tick_seconds), node ticks in seconds. Pre-condition:

@@ -69,6 +69,12 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
                   const strategy::StrategyGraph& expanded, const Eigen::VectorXd& start,
                   const StrategyPlanOptions& options, const Termination& termination);
 
+/// Fills path.objects: at every time of `path` (a timed form of a plan with these worlds), the
+/// world pose of every object a world's segment grasps or releases, held ones with their TCP,
+/// standing ones where they stand. A world holds from its segment's start node time on.
+void addObjectPoses(const robot::RobotModel& robot, const std::vector<PlanWorld>& worlds,
+                    TimedPath& path);
+
 /// `solved` (a plan of planStrategy with worlds) shortened by shortcut() segment by segment,
 /// each in its own world between its start and target ticks (a shortcut cannot cross a grasp,
 /// a release or the end of an allowed contact), with `parameters` (those it was planned with).

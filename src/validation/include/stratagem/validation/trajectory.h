@@ -3,6 +3,7 @@
 /// and its strict JSON loading.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -16,6 +17,9 @@ namespace stratagem::validation {
 struct TrajectoryPoint {
   double t = 0;       ///< seconds from the start
   Eigen::VectorXd q;  ///< configuration, radians (metres for prismatic joints)
+  /// World poses of the objects the strategy grasps or releases, as the planner recorded them
+  /// (optional key `objects`: {"Block": {"xyz": [3], "quat_wxyz": [4]}}); empty when none.
+  std::map<std::string, Eigen::Isometry3d> objects;
 };
 
 /// A piecewise-linear joint-space path in time, with the time of every strategy node.
@@ -33,8 +37,9 @@ struct Trajectory {
 
 /// Parses a trajectory from JSON text for `robot`. Throws InputError at `file` with the JSON path
 /// as key ("points[3].t") for malformed JSON, a wrong or missing format, joint names that differ
-/// from robot.jointNames(), times that do not strictly increase, q of the wrong length and
-/// node times that are not numbers.
+/// from robot.jointNames(), times that do not strictly increase, q of the wrong length, node
+/// times that are not numbers, and object poses without 3 finite xyz or 4 finite quat_wxyz of
+/// positive norm.
 Trajectory parseTrajectory(const std::string& text, const std::string& file,
                            const robot::RobotModel& robot);
 

@@ -38,6 +38,9 @@ struct ValidationOptions {
   double hold_tolerance_rad = 1e-6;
   /// Relative slack on velocity limits: |dq_i| / dt may reach (1 + this) times the limit.
   double velocity_tolerance = 1e-6;
+  /// Most a recorded object pose may differ from the derived one: metres of position plus
+  /// radians of rotation.
+  double object_pose_tolerance = 1e-6;
 };
 
 /// What a violation is about.
@@ -50,6 +53,7 @@ enum class ViolationKind {
   kConstraint,     ///< a node's or arc's domain constraint
   kHeldStill,      ///< a joint outside an arc's `moving` groups moved on the arc
   kVelocityLimit,  ///< a joint faster than its URDF velocity limit between two points
+  kObjectPose,     ///< a recorded object pose that its grasps and releases do not give
 };
 
 /// The name of a violation kind ("window", "joint_limit", "held_still", "velocity_limit", ...).
@@ -85,13 +89,22 @@ struct ValidationReport {
 std::vector<double> motionReach(const robot::RobotModel& robot, const robot::Scene& scene);
 
 /// Checks `trajectory` against `strategy` (expanded: UsageError when it has sub-strategies).
+///
+/// Grasps and releases: from the time of a node that grasps, the object moves with the TCP at
+/// the pose relative to it that the trajectory gives at that time; from the time of a node that
+/// releases, it stands where it was let go. Collisions, constraints in its frames and the
+/// sampling's step bound follow. An arc's allowed contacts let their pairs interpenetrate by at
+/// most its contact_depth at the samples within its span, nowhere else. Recorded object poses
+/// (TrajectoryPoint::objects) must agree with the derived ones within object_pose_tolerance.
+/// InputError as the planner for grasps, releases and contacts that name nothing, grasp a held
+/// object or release one not held.
 /// Throws InputError for a node without a time in node_times (key "node_times"), for a group in
 /// an arc's `moving` that is neither a manipulator nor a hand of `robot` (at the arc, key
 /// "moving", value the group) and for a constraint that does not resolve against robot and
 /// scene. Force and torque constraints are listed in `skipped`, not evaluated.
 ///
 /// Order: node times (inside the trajectory), windows and durations first, in the strategy's
-/// order; then the samples in time order, each for joint limits, collision, then for every span
+/// order; then the recorded object poses in time order; then the samples in time order, each for joint limits, collision, then for every span
 /// containing it (nodes, then arcs, in the strategy's order) the held-still joints and the
 /// constraints; after each sample, the velocity limits of the trajectory segments that start
 /// at or before it (so a segment starting at t is checked after the sample at t and before any
