@@ -150,7 +150,7 @@ void emitArc(YAML::Emitter& out, const Arc& arc, const fs::path& folder) {
     }
     out << YAML::EndSeq;
     key(out, "contact_depth");
-    out << arc.contact_depth;
+    yaml_io::emitNumber(out, arc.contact_depth);
   }
   out << YAML::EndMap;
 }

@@ -109,17 +109,17 @@ std::vector<Span> makeSpans(const strategy::StrategyGraph& strategy, const robot
 /// The world from time `from` on: the scene as the grasps and releases before left it, and the
 /// strategy's nodes and arcs with their constraints resolved in it.
 struct World {
-  double from = 0;           ///< seconds
-  robot::Scene scene;        ///< objects held and standing from `from` on
-  std::vector<Span> spans;   ///< nodes then arcs, in the strategy's order
-  std::string since;         ///< "" or the node whose grasps and releases began it
+  double from = 0;          ///< seconds
+  robot::Scene scene;       ///< objects held and standing from `from` on
+  std::vector<Span> spans;  ///< nodes then arcs, in the strategy's order
+  std::string since;        ///< "" or the node whose grasps and releases began it
 };
 
 /// An arc that lets pairs touch, over its span.
 struct ContactSpan {
-  double from = 0;                                ///< seconds
-  double to = 0;                                  ///< seconds
-  std::vector<robot::AllowedContact> contacts;   ///< its pairs with its depth
+  double from = 0;                              ///< seconds
+  double to = 0;                                ///< seconds
+  std::vector<robot::AllowedContact> contacts;  ///< its pairs with its depth
 };
 
 robot::SceneObject& sceneObject(robot::Scene& scene, const std::string& name) {
@@ -166,8 +166,8 @@ std::vector<World> makeWorlds(const strategy::StrategyGraph& strategy,
   std::vector<World> worlds{{trajectory.points.front().t, scene, {}, ""}};
   for (const strategy::Node* node : events) {
     const double t = nodeTime(trajectory, node->id);
-    worlds.push_back({t, sceneAfter(robot, worlds.back().scene, *node, trajectory.at(t)), {},
-                      node->id});
+    worlds.push_back(
+        {t, sceneAfter(robot, worlds.back().scene, *node, trajectory.at(t)), {}, node->id});
   }
   for (std::size_t k = 0; k < worlds.size(); ++k) {
     std::vector<std::string> ignored;
@@ -203,8 +203,8 @@ void checkWorldNames(const strategy::StrategyGraph& strategy, const robot::Robot
     for (const auto& pair : arc.allowed_contacts)
       for (const std::string* side : {&pair.first, &pair.second})
         if (!robot::namesContactSide(robot, scene, *side))
-          throw InputError(pair.where, "no group, link or object of that name",
-                           "allowed_contacts", *side);
+          throw InputError(pair.where, "no group, link or object of that name", "allowed_contacts",
+                           *side);
 }
 
 /// Node times outside the trajectory, windows and durations, in the strategy's order.
@@ -476,8 +476,9 @@ std::optional<Violation> checkObjectPoses(const robot::RobotModel& robot,
         return Violation{ViolationKind::kObjectPose, point.t, "", "object " + name + " recorded",
                          0.0};
       const Eigen::Isometry3d derived = robot::framePose(data, robot::objectFrame(robot, *object));
-      const double moved = (derived.translation() - recorded.translation()).norm() +
-                           Eigen::AngleAxisd(derived.linear().transpose() * recorded.linear()).angle();
+      const double moved =
+          (derived.translation() - recorded.translation()).norm() +
+          Eigen::AngleAxisd(derived.linear().transpose() * recorded.linear()).angle();
       if (moved <= options.object_pose_tolerance) continue;
       const std::string since = worlds[k].since.empty() ? "" : " since node " + worlds[k].since;
       const std::string what = object->held_by

@@ -27,7 +27,9 @@ validation::Trajectory toTrajectory(const planning::TimedPath& path, const Plann
   trajectory.robot = data.robot.name();
   trajectory.joint_names = data.robot.jointNames();
   for (std::size_t i = 0; i < path.times.size(); ++i) {
-    trajectory.points.push_back({path.times[i], path.configurations[i]});
+    trajectory.points.push_back(
+        {path.times[i], path.configurations[i],
+         i < path.objects.size() ? path.objects[i] : std::map<std::string, Eigen::Isometry3d>{}});
   }
   trajectory.node_times = path.node_times;
   return trajectory;

@@ -393,6 +393,47 @@ TEST_F(CollisionTest, DistancesOfSimpleShapesAreExact) {
   EXPECT_EQ(model.checkedPairCount(), CollisionModel(robot_).checkedPairCount() + 5 * 11);
 }
 
+TEST_F(CollisionTest, AllowedContactsInterpenetrateUpToTheirDepthOnly) {
+  // Block (a 6 cm cube held by R) and a fixed 10 cm cube placed 3 mm into it along world x.
+  const RobotData& d = at(robot_.startConfiguration());
+  const Eigen::Isometry3d block = d.link_poses[robot_.findManipulator("R")->tip] *
+                                  robot_.findManipulator("R")->tcp *
+                                  scene_.findObject("Block")->grasp;
+  Scene scene = scene_;
+  SceneObject wall;
+  wall.name = "Wall";
+  wall.shape.kind = CollisionShape::Kind::kBox;
+  wall.shape.size = {0.1, 0.1, 0.1};
+  wall.pose.linear() = block.linear();
+  wall.pose.translation() = block * Eigen::Vector3d(0.03 + 0.05 - 0.003, 0, 0);
+  scene.objects.push_back(wall);
+  const auto collides = [&](const std::vector<AllowedContact>& allowed) {
+    const CollisionModel model(robot_, scene, allowed);
+    CollisionData data(model);
+    const CollisionReport report = checkCollisions(model, data, d);
+    const bool any = inCollision(model, data, d);
+    EXPECT_EQ(any, report.inCollision());
+    const auto names = namesOf(report.colliding);
+    return std::find(names.begin(), names.end(), NamePair{"Block", "Wall"}) != names.end() ||
+           std::find(names.begin(), names.end(), NamePair{"Wall", "Block"}) != names.end();
+  };
+  EXPECT_TRUE(collides({}));
+  EXPECT_FALSE(collides({{"Block", "Wall", 0.005}}));
+  EXPECT_FALSE(collides({{"Wall", "Block", 0.005}}));  // either order
+  EXPECT_TRUE(collides({{"Block", "Wall", 0.001}}));   // 3 mm is deeper than 1 mm
+  EXPECT_TRUE(collides({{"Stick", "Wall", 0.005}}));   // another pair
+  // a group names the links its joints move; the model reports what is allowed
+  const CollisionModel grouped(robot_, scene, {{"R", "Wall", 0.002}});
+  const BodyId wall_id = *grouped.findBody("Wall");
+  EXPECT_DOUBLE_EQ(grouped.allowedDepth(*grouped.findBody("r_link2"), wall_id), 0.002);
+  EXPECT_LT(grouped.allowedDepth(*grouped.findBody("l_link2"), wall_id), 0);
+  EXPECT_LT(grouped.allowedDepth(*grouped.findBody("Block"), wall_id), 0);
+  EXPECT_TRUE(namesContactSide(robot_, scene, "GL"));
+  EXPECT_TRUE(namesContactSide(robot_, scene, "Wall"));
+  EXPECT_FALSE(namesContactSide(robot_, scene, "Nothing"));
+  EXPECT_THROW(CollisionModel(robot_, scene, {{"Nothing", "Wall", 0.01}}), UsageError);
+}
+
 TEST_F(CollisionTest, MeshesKeepTheirScaleUnitsAndUpAxis) {
   // The right flange is box_cm.dae (10 x 20 x 30 cm, Z up) scaled by (0.8, 0.4, 0.1) in the
   // URDF: 8 x 8 x 3 cm. Probe spheres of radius 1 cm, 10 cm from its centre along y and z.

@@ -78,14 +78,15 @@ TEST(DecompositionTest, LinearisesTheExamples) {
   const auto grasp =
       decomposeAtCutNodes(loadStrategy(test_support::exampleStrategy("force_grasp.yaml")));
   // descend_done has node constraints: a cut there too, each conditional arc kept in the
-  // segment that holds both its ends.
-  ASSERT_EQ(grasp.size(), 4u);
+  // segment that holds both its ends; grasp begins an arc that allows contacts: a cut as well.
+  ASSERT_EQ(grasp.size(), 5u);
   EXPECT_THAT(idsOf(grasp[1]), ElementsAre("above_object", "descend_done"));
   ASSERT_EQ(grasp[1].conditional_arcs.size(), 1u);
   EXPECT_EQ(grasp[1].conditional_arcs[0].to, "above_object");
-  EXPECT_THAT(idsOf(grasp[2]), ElementsAre("descend_done", "grasp", "grasped"));
+  EXPECT_THAT(idsOf(grasp[2]), ElementsAre("descend_done", "grasp"));
   ASSERT_EQ(grasp[2].conditional_arcs.size(), 1u);
   EXPECT_EQ(grasp[2].conditional_arcs[0].to, "grasp");
+  EXPECT_THAT(idsOf(grasp[3]), ElementsAre("grasp", "grasped"));
 }
 
 }  // namespace

@@ -57,8 +57,12 @@ TEST(DotExportTest, DrawsConditionalArcsGreyAndDashedWithTheirPriority) {
               HasSubstr("taillabel=\"0\""));
   EXPECT_THAT(lineStarting(dot, "\"descend_done\" -> \"grasp\" [label=\"[0, 0.5] s"),
               HasSubstr("moving: none"));
-  EXPECT_THAT(lineStarting(dot, "\"grasped\" ["),
-              HasSubstr("xlabel=\"G1 joints ∈ box@world min_deg[0,64,64,64] max_deg[0,70,70,70]"));
+  const std::string grasped = lineStarting(dot, "\"grasped\" [");
+  EXPECT_THAT(grasped, HasSubstr("xlabel=\"Tip1 position ∈ box@Block.grip"));
+  EXPECT_THAT(grasped, HasSubstr("\\ngrasp Block by H1\""));
+  EXPECT_THAT(grasped, HasSubstr("penwidth=2.5"));
+  EXPECT_THAT(lineStarting(dot, "\"above_object\" -> \"descend_done\""),
+              HasSubstr("contact H1 ~ Block ≤ 6 mm"));
 }
 
 TEST(DotExportTest, LabelsSubStrategyArcsWithTheirName) {

@@ -90,6 +90,27 @@ TEST(HierarchyTest, LeavesAGraphWithoutSubStrategiesAsItIs) {
   EXPECT_EQ(arcsOf(g), arcsOf(plain));
 }
 
+TEST(HierarchyTest, ASubStrategysGraspsReleasesAndContactsComeAlong) {
+  auto sub = std::make_shared<StrategyGraph>(test_support::graphOf(
+      {test_support::node("s"), test_support::node("m"), test_support::node("t")},
+      {test_support::arc("s", "m"), test_support::arc("m", "t")}, "pick"));
+  sub->nodes[0].attach = {{"Cup", "H2", {}}};
+  sub->nodes[2].detach = {{"Cup", {}}};
+  sub->arcs[0].allowed_contacts = {{"G2", "Cup", {}}};
+  StrategyGraph outer = test_support::graphOf({test_support::node("a"), test_support::node("b")},
+                                              {test_support::arc("a", "b")});
+  outer.arcs[0].sub_strategy = SubStrategy{"pick.yaml", sub};
+  const StrategyGraph g = expandHierarchy(outer);
+  ASSERT_EQ(g.nodes.front().attach.size(), 1u);  // the sub-strategy's start merged into a
+  EXPECT_EQ(g.nodes.front().attach[0].to, "H2");
+  ASSERT_EQ(g.nodes.back().detach.size(), 1u);  // its target into b
+  const auto with_contacts = std::find_if(
+      g.arcs.begin(), g.arcs.end(), [](const Arc& arc) { return !arc.allowed_contacts.empty(); });
+  ASSERT_NE(with_contacts, g.arcs.end());
+  EXPECT_EQ(with_contacts->from, "a");
+  EXPECT_TRUE(g.changesWorld());
+}
+
 TEST(HierarchyTest, RefusesASubStrategyStartWindowWithoutZero) {
   auto sub = std::make_shared<StrategyGraph>(test_support::graphOf(
       {test_support::node("s"), test_support::node("t")}, {test_support::arc("s", "t")}, "sub"));

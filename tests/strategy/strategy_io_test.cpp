@@ -70,10 +70,19 @@ TEST(StrategyIoTest, LoadsForceGrasp) {
   EXPECT_EQ(contact.condition[0].quantity, Quantity::kForce);
   EXPECT_EQ(contact.condition[0].region.min, (std::vector<double>{-kInf, -kInf, 5}));
   const Node& grasped = *g.findNode("grasped");
-  EXPECT_TRUE(grasped.constraints[0].region.box_in_degrees);
-  EXPECT_EQ(grasped.constraints[0].region.min, (std::vector<double>{0, 64, 64, 64}));
-  EXPECT_EQ(grasped.constraints[0].region.max, (std::vector<double>{0, 70, 70, 70}));
+  EXPECT_EQ(grasped.constraints[0].object, "Tip1");
+  EXPECT_EQ(grasped.constraints[0].region.min, (std::vector<double>{0.030, -0.04, 0}));
+  ASSERT_EQ(grasped.attach.size(), 1u);
+  EXPECT_EQ(grasped.attach[0].object, "Block");
+  EXPECT_EQ(grasped.attach[0].to, "H1");
+  EXPECT_GT(grasped.attach[0].where.line, 0);
   EXPECT_EQ(g.arcs[2].moving, std::vector<std::string>{});
+  ASSERT_EQ(g.arcs[1].allowed_contacts.size(), 1u);
+  EXPECT_EQ(g.arcs[1].allowed_contacts[0].first, "H1");
+  EXPECT_EQ(g.arcs[1].allowed_contacts[0].second, "Block");
+  EXPECT_DOUBLE_EQ(g.arcs[1].contact_depth, 0.006);
+  EXPECT_TRUE(g.changesWorld());
+  EXPECT_FALSE(loadStrategy(exampleStrategy("pour_in.yaml")).changesWorld());
 }
 
 TEST(StrategyIoTest, AcceptsDisjunctionsInfinitiesOffsetsAndDefaults) {
@@ -207,6 +216,11 @@ const BadFile kBadFiles[] = {
     {"arc_cycle.yaml", 12, 5, "to", "a", "arcs form a cycle a -> b -> c -> a"},
     {"unreachable_node.yaml", 4, 5, "id", "island", "not reachable by arcs from the start"},
     {"dead_end_node.yaml", 4, 5, "id", "dead_end", "does not reach the target node 'end'"},
+    {"attach_missing_to.yaml", 5, 14, "to", "", "missing required key"},
+    {"contact_pair_arity.yaml", 8, 37, "allowed_contacts", "[H1]", "expected a pair of names"},
+    {"contact_depth_negative.yaml", 9, 20, "contact_depth", "-0.01", "must lie in [0, 1] m"},
+    {"contact_depth_alone.yaml", 8, 20, "contact_depth", "0.01", "without allowed_contacts"},
+    {"unordered_grasps.yaml", 8, 14, "detach", "Block", "not fixed by the arcs"},
 };
 
 INSTANTIATE_TEST_SUITE_P(AllClasses, BadStrategyFileTest, ::testing::ValuesIn(kBadFiles),
@@ -224,6 +238,47 @@ TEST(StrategyIoTest, ErrorsInASubStrategyNameTheSubStrategyFile) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.where().file, HasSubstr("cycle_b.yaml"));
   }
+}
+
+/// The grasp context of a scene whose Block stands and whose robot has manipulator H1.
+GraspContext standingBlock() { return {{{"Block", ""}, {"Cup", "H1"}}, {"H1"}}; }
+
+/// The InputError checkGraspEvents throws, or fails.
+InputError graspError(const StrategyGraph& graph, const GraspContext& context) {
+  try {
+    checkGraspEvents(graph, context);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error";
+  return InputError({}, "none");
+}
+
+TEST(StrategyIoTest, GraspsAndReleasesFollowWhatIsHeld) {
+  const StrategyGraph graph = loadStrategy(testStrategy("grasp_release.yaml"));
+  EXPECT_NO_THROW(checkGraspEvents(graph, standingBlock()));
+  GraspContext held = standingBlock();
+  held.holder_at_start["Block"] = "H1";
+  const InputError again = graspError(graph, held);
+  EXPECT_THAT(again.problem(), HasSubstr("already held"));
+  EXPECT_EQ(again.key(), "attach");
+  EXPECT_EQ(again.value(), "Block");
+  EXPECT_EQ(again.where().line, 5);
+  GraspContext no_block = standingBlock();
+  no_block.holder_at_start.erase("Block");
+  EXPECT_THAT(graspError(graph, no_block).problem(), HasSubstr("no object of that name"));
+  const InputError no_hand = graspError(graph, {{{"Block", ""}}, {"H2"}});
+  EXPECT_EQ(no_hand.value(), "H1");
+  EXPECT_THAT(no_hand.problem(), HasSubstr("no manipulator"));
+  // Cup is held from the start: releasing it is fine, grasping it again after that too
+  StrategyGraph cup = graph;
+  cup.nodes[1].attach.clear();
+  cup.nodes[2].detach = {{"Cup", {}}};
+  cup.nodes[3].attach = {{"Cup", "H1", {}}};
+  EXPECT_NO_THROW(checkGraspEvents(cup, standingBlock()));
+  cup.nodes[3].attach.clear();
+  cup.nodes[3].detach = {{"Cup", {}}};
+  EXPECT_THAT(graspError(cup, standingBlock()).problem(), HasSubstr("not held"));
 }
 
 }  // namespace

@@ -55,6 +55,12 @@ void expectSameArc(const Arc& a, const Arc& b) {
   EXPECT_EQ(a.duration, b.duration);
   EXPECT_EQ(a.moving, b.moving);
   expectSameConstraints(a.constraints, b.constraints);
+  ASSERT_EQ(a.allowed_contacts.size(), b.allowed_contacts.size());
+  for (std::size_t i = 0; i < a.allowed_contacts.size(); ++i) {
+    EXPECT_EQ(a.allowed_contacts[i].first, b.allowed_contacts[i].first);
+    EXPECT_EQ(a.allowed_contacts[i].second, b.allowed_contacts[i].second);
+  }
+  EXPECT_EQ(a.contact_depth, b.contact_depth);
   ASSERT_EQ(a.sub_strategy.has_value(), b.sub_strategy.has_value());
   if (!a.sub_strategy) return;
   EXPECT_EQ(a.sub_strategy->graph->source, b.sub_strategy->graph->source);
@@ -73,6 +79,15 @@ void expectSameGraph(const StrategyGraph& a, const StrategyGraph& b) {
     EXPECT_EQ(a.nodes[i].id, b.nodes[i].id);
     EXPECT_EQ(a.nodes[i].window, b.nodes[i].window);
     expectSameConstraints(a.nodes[i].constraints, b.nodes[i].constraints);
+    ASSERT_EQ(a.nodes[i].attach.size(), b.nodes[i].attach.size());
+    for (std::size_t k = 0; k < a.nodes[i].attach.size(); ++k) {
+      EXPECT_EQ(a.nodes[i].attach[k].object, b.nodes[i].attach[k].object);
+      EXPECT_EQ(a.nodes[i].attach[k].to, b.nodes[i].attach[k].to);
+    }
+    ASSERT_EQ(a.nodes[i].detach.size(), b.nodes[i].detach.size());
+    for (std::size_t k = 0; k < a.nodes[i].detach.size(); ++k) {
+      EXPECT_EQ(a.nodes[i].detach[k].object, b.nodes[i].detach[k].object);
+    }
   }
   ASSERT_EQ(a.arcs.size(), b.arcs.size());
   for (std::size_t i = 0; i < a.arcs.size(); ++i) expectSameArc(a.arcs[i], b.arcs[i]);
@@ -136,7 +151,9 @@ TEST(StrategyWriterTest, WritesTheFileFormat) {
       grasp, HasSubstr("robot: " +
                        exampleStrategy("../robots/arm6_ft_hand.yaml").lexically_normal().string()));
   EXPECT_THAT(grasp, HasSubstr("min: [-.inf, -.inf, 5], max: [.inf, .inf, .inf]"));
-  EXPECT_THAT(grasp, HasSubstr("min_deg: [0, 64, 64, 64], max_deg: [0, 70, 70, 70]"));
+  EXPECT_THAT(grasp, HasSubstr("min_deg: [0, 0, 0, 0], max_deg: [0, 140, 140, 140]"));
+  EXPECT_THAT(grasp, HasSubstr("    attach:\n      - {object: Block, to: H1}\n"));
+  EXPECT_THAT(grasp, HasSubstr("    allowed_contacts: [[H1, Block]]\n    contact_depth: 0.006\n"));
   EXPECT_THAT(grasp, HasSubstr("moving: []"));
   EXPECT_THAT(grasp, HasSubstr("conditional_arcs:\n  - from: descend_done\n    to: grasp\n"
                                "    priority: 1\n    condition:\n"));

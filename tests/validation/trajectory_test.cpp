@@ -76,6 +76,27 @@ TEST_F(TrajectoryTest, RefusesBadPoints) {
   EXPECT_EQ(errorKey(json, robot_), "points");
 }
 
+TEST_F(TrajectoryTest, ReadsRecordedObjectPosesAndRefusesBadOnes) {
+  auto json = toJson(trajectory_);
+  json["points"][1]["objects"] = {
+      {"Block", {{"xyz", {0.5, 0.1, 0.8}}, {"quat_wxyz", {0, 0, 0, 2}}}}};  // normalised on read
+  const auto parsed = validation::parseTrajectory(json.dump(), "t.json", robot_);
+  const Eigen::Isometry3d& block = parsed.points[1].objects.at("Block");
+  EXPECT_TRUE(block.translation().isApprox(Eigen::Vector3d(0.5, 0.1, 0.8)));
+  EXPECT_TRUE(
+      block.linear().isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()))));
+  EXPECT_TRUE(parsed.points[0].objects.empty());
+  json["points"][1]["objects"]["Block"]["quat_wxyz"] = {0, 0, 0, 0};
+  EXPECT_EQ(errorKey(json, robot_), "points[1].objects.Block.quat_wxyz");
+  json["points"][1]["objects"]["Block"]["quat_wxyz"] = {1, 0, 0};
+  EXPECT_EQ(errorKey(json, robot_), "points[1].objects.Block.quat_wxyz");
+  json["points"][1]["objects"]["Block"]["quat_wxyz"] = {1, 0, 0, 0};
+  json["points"][1]["objects"]["Block"]["xyz"] = {0, "a", 0};
+  EXPECT_EQ(errorKey(json, robot_), "points[1].objects.Block.xyz[1]");
+  json["points"][1]["objects"] = {1, 2};
+  EXPECT_EQ(errorKey(json, robot_), "points[1].objects");
+}
+
 TEST_F(TrajectoryTest, RefusesNodeTimesThatAreNotNumbers) {
   auto json = toJson(trajectory_);
   json["node_times"]["mid"] = "soon";

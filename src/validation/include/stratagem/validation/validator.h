@@ -104,12 +104,12 @@ std::vector<double> motionReach(const robot::RobotModel& robot, const robot::Sce
 /// scene. Force and torque constraints are listed in `skipped`, not evaluated.
 ///
 /// Order: node times (inside the trajectory), windows and durations first, in the strategy's
-/// order; then the recorded object poses in time order; then the samples in time order, each for joint limits, collision, then for every span
-/// containing it (nodes, then arcs, in the strategy's order) the held-still joints and the
-/// constraints; after each sample, the velocity limits of the trajectory segments that start
-/// at or before it (so a segment starting at t is checked after the sample at t and before any
-/// later one). Stops at the first violation. A collision's amount is 0 (penetration depth is
-/// not computed).
+/// order; then the recorded object poses in time order; then the samples in time order, each for
+/// joint limits, collision, then for every span containing it (nodes, then arcs, in the strategy's
+/// order) the held-still joints and the constraints; after each sample, the velocity limits of the
+/// trajectory segments that start at or before it (so a segment starting at t is checked after the
+/// sample at t and before any later one). Stops at the first violation. A collision's amount is 0
+/// (penetration depth is not computed).
 ///
 /// Held still: on an arc with `moving`, every configuration index that no listed group moves
 /// (RobotModel::findGroup; mimic joints follow their leaders and are not checked themselves)

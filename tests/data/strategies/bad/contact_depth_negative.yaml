@@ -1,0 +1,9 @@
+strategy: bad
+nodes:
+  - id: start
+  - id: end
+arcs:
+  - from: start
+    to: end
+    allowed_contacts: [[G1, Block]]
+    contact_depth: -0.01

@@ -1,0 +1,8 @@
+strategy: bad
+nodes:
+  - id: start
+  - id: end
+arcs:
+  - from: start
+    to: end
+    allowed_contacts: [[G1, Block], [H1]]
