@@ -1,8 +1,10 @@
 # Pick-and-place scene for data/robots/bimanual_lwr.yaml (data/strategies/pick_place.yaml): a cup
 # stands free on the table (not held), a box stands on the table to its right (world -y) and the
 # target area lies beyond the box, so that the cup carried from its place to the target passes over
-# the box. Table top at z = 0.75. The right hand (H2) starts at (0.62, -0.235, 0.93), palm towards
-# world +y, fingers forward; the left hand (H1, held still by the strategy) at (0.62, 0.235, 0.93).
+# the box. Table top at z = 0.75, box top at z = 0.85. At the robot's start configuration the right
+# hand (H2) is at (0.62, -0.235, 0.93), palm towards world +y, fingers forward, partly above the box
+# (its lowest point about 2.5 cm above the box's top); the left hand (H1, held still by the strategy)
+# is at (0.62, 0.235, 0.93).
 # Units: metres, degrees.
 objects:
   Table:
@@ -24,4 +26,3 @@ objects:
     shape: {cylinder: {radius: 0.04, length: 0.10}}
     features:
       opening: {xyz: [0, 0, 0.05]}
-      bottom: {xyz: [0, 0, -0.05]}

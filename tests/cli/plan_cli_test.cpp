@@ -52,6 +52,35 @@ TEST(PlanCliTest, InconsistentStrategyExitsOneAndNamesTheConflict) {
   EXPECT_NE(plan.out.find("late.yaml"), std::string::npos) << plan.out;
 }
 
+TEST(PlanCliTest, GraspsAndLiftsTheBlockAndRecordsWhereItIs) {
+  const TempDir dir;
+  const std::string strategy = kSource + "data/strategies/force_grasp.yaml";
+  const std::string out = (dir.path() / "grasp.json").string();
+  const RunResult plan = runStratagem("plan '" + strategy + "' -o '" + out + "'");
+  ASSERT_EQ(plan.exit_code, 0) << plan.out << plan.err;
+  const auto json = nlohmann::json::parse(readFile(out));
+  const auto& points = json.at("points");
+  const double lifted = points.back().at("objects").at("Block").at("xyz")[2].get<double>() -
+                        points.front().at("objects").at("Block").at("xyz")[2].get<double>();
+  EXPECT_GE(lifted, 0.10);
+  const RunResult check = runStratagem("check '" + strategy + "' '" + out + "'");
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+}
+
+TEST(PlanCliTest, AGraspOfAnUnknownObjectExitsTwoAndSaysWhere) {
+  const TempDir dir;
+  const auto strategy = dir.write(
+      "grasp.yaml", "strategy: grasp\nrobot: " + kSource + "data/robots/arm6_ft_hand.yaml\n" +
+                        "scene: " + kSource + "data/scenes/table_grasp.yaml\nnodes:\n" +
+                        "  - id: start\n  - id: end\n    attach: [{object: Brick, to: H1}]\n" +
+                        "arcs:\n  - {from: start, to: end}\n");
+  const RunResult plan = runStratagem("plan '" + strategy.string() + "' -o '" +
+                                      (dir.path() / "x.json").string() + "'");
+  EXPECT_EQ(plan.exit_code, 2) << plan.out << plan.err;
+  EXPECT_NE(plan.err.find("grasp.yaml:7:14"), std::string::npos) << plan.err;
+  EXPECT_NE(plan.err.find("Brick"), std::string::npos) << plan.err;
+}
+
 TEST(PlanCliTest, BadOptionsExitTwo) {
   EXPECT_EQ(runStratagem("plan '" + kSequential + "' -o /tmp/x.json --planner simplex").exit_code,
             2);
