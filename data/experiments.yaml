@@ -5,7 +5,8 @@
 # tdcsp-rrt; `rrt` is its plain RRT column, compared with our birrt (the same search without
 # the constraints, each path given the full check). time_above_s: the paper gives "> that".
 # ompl-projected (OMPL's ProjectedStateSpace + RRTConnect) runs where every segment of the
-# linearised strategy is a single arc. Paths are relative to this file.
+# linearised strategy is a single arc. PP (pick and place) is ours: the paper has no such row.
+# Paths are relative to this file.
 experiments:
   - id: A
     title: pour-in
@@ -22,6 +23,10 @@ experiments:
     strategy: strategies/force_grasp.yaml
     planners: [tdcsp-birrt, tdcsp-rrt, birrt]
     paper: {tdcsp: {time_s: 2.7, success: 1.00}}
+  - id: PP
+    title: pick and place (not in the paper)
+    strategy: strategies/pick_place.yaml
+    planners: [tdcsp-birrt, tdcsp-rrt]
   - id: D1
     title: two arms, switch time found
     strategy: strategies/d1_parallel.yaml

@@ -95,7 +95,10 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& options) {
   cmd->footer(
       "Interpolates the trajectory densely (at most 1 degree or 1 cm of joint motion per step)\n"
       "and checks joint limits, collisions, every arc's constraints over [t_i, t_j] of the\n"
-      "trajectory's node_times, every node's constraints at t_i, durations and windows. Force\n"
+      "trajectory's node_times, every node's constraints at t_i, durations and windows. An\n"
+      "object grasped at a node moves with the TCP from that node's time on, one released\n"
+      "stays where it was let go; an arc's allowed contacts may interpenetrate by at most its\n"
+      "contact_depth within its span only; object poses the trajectory records must agree. Force\n"
       "and torque constraints cannot be checked offline and are listed as skipped. Exit 0 when\n"
       "valid; exit 1 and the first violation (time, constraint, by how much); exit 2 on bad\n"
       "input. Robot and scene default to the strategy's.\n\n"
@@ -117,13 +120,17 @@ CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
       "the chosen planner: tdcsp-birrt (bidirectional TDCSP-RRT with CONNECT, the default),\n"
       "tdcsp-rrt (unidirectional), birrt (plain BiRRT-Connect ignoring the constraints, each\n"
       "path given the full check: the paper's baseline) or ompl-projected (OMPL's projected\n"
-      "RRTConnect; single-arc segments only). The path is then shortened (constraints\n"
-      "re-checked) and timed within the URDF velocity limits and --acceleration, keeping the\n"
-      "node times consistent. Writes FORMATS.md's trajectory JSON; check it with `stratagem\n"
-      "check`. Same seed, same plan. Exit 0 solved, 1 no plan (timeout, invalid start or goal,\n"
-      "temporally inconsistent), 2 bad input.\n\n"
-      "Example:\n  stratagem plan data/strategies/pour_in.yaml --seed 3 -o "
-      "pour_in.trajectory.json");
+      "RRTConnect; single-arc segments only). A strategy that grasps (attach), releases\n"
+      "(detach) or lets pairs touch (allowed_contacts) is also split where that happens, each\n"
+      "part planned with the objects held or standing as the grasps and releases before it\n"
+      "left them; the trajectory then records those objects' poses at every point. The path\n"
+      "is then shortened (constraints re-checked) and timed within the URDF velocity limits\n"
+      "and --acceleration, keeping the node times consistent. Writes FORMATS.md's trajectory\n"
+      "JSON; check it with `stratagem check`. Same seed, same plan. Exit 0 solved, 1 no plan\n"
+      "(timeout, invalid start or goal, temporally inconsistent), 2 bad input.\n\n"
+      "Examples:\n  stratagem plan data/strategies/pour_in.yaml --seed 3 -o "
+      "pour_in.trajectory.json\n"
+      "  stratagem plan data/strategies/pick_place.yaml -o pick_place.trajectory.json");
   cmd->add_option("STRATEGY", options.strategy, "Strategy YAML file")->required();
   cmd->add_option("-o,--output", options.output,
                   "Trajectory JSON to write (default: STRATEGY's name + .trajectory.json, here)");

@@ -41,9 +41,12 @@ std::optional<planning::Plan> planAttempt(const robot::RobotModel& robot, const 
                                                Termination::timeBudget(options.budget_s));
   if (!plan.solved() || plan.configurations.size() < 2) return std::nullopt;
   if (options.shortcut_attempts > 0) {
-    const planning::PlanningProblem whole(robot, scene, expanded, start, plan_options.parameters);
     planning::ShortcutOptions shortcut;
     shortcut.attempts = static_cast<std::uint64_t>(options.shortcut_attempts);
+    if (!plan.worlds.empty()) {
+      return planning::shortcutInWorlds(robot, plan, plan_options.parameters, rng, shortcut);
+    }
+    const planning::PlanningProblem whole(robot, scene, expanded, start, plan_options.parameters);
     plan = planning::shortcut(whole, plan, rng, shortcut);
   }
   return plan;
@@ -130,7 +133,8 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
     GeneratedDemonstration made;
     made.motion = humanLikeMotion(robot, narrowed, best->plan, options.timing, rng);
     made.demo = recordDemonstration(robot, placed, made.motion, options.noise,
-                                    demoName(options.name, index, options.count), rng);
+                                    demoName(options.name, index, options.count), rng,
+                                    best->plan.worlds);
     made.scene = std::move(placed);
     made.planner_seed = best->seed;
     made.attempts = attempt + 1;

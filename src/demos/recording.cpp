@@ -58,10 +58,23 @@ void checkNoiseOptions(const NoiseOptions& o) {
   }
 }
 
+namespace {
+
+/// The scenes of the worlds, or the scene alone when there are none.
+std::vector<const robot::Scene*> worldScenes(const robot::Scene& scene,
+                                             const std::vector<planning::PlanWorld>& worlds) {
+  if (worlds.empty()) return {&scene};
+  std::vector<const robot::Scene*> scenes;
+  for (const auto& world : worlds) scenes.push_back(&world.scene);
+  return scenes;
+}
+
+}  // namespace
+
 learning::Demonstration recordDemonstration(const robot::RobotModel& robot,
                                             const robot::Scene& scene, const HumanMotion& motion,
                                             const NoiseOptions& noise, const std::string& name,
-                                            Rng& rng) {
+                                            Rng& rng, const std::vector<planning::PlanWorld>& worlds) {
   if (motion.times.size() < 2 || motion.configurations.size() != motion.times.size())
     throw UsageError("recordDemonstration: a motion needs two samples or more, one per time");
   checkNoiseOptions(noise);
@@ -70,9 +83,15 @@ learning::Demonstration recordDemonstration(const robot::RobotModel& robot,
   demo.times = motion.times;
   demo.scene = scene;
   demo.keyframes = motion.keyframes();
-  std::vector<robot::FrameRef> object_frames;
-  for (const auto& object : scene.objects)
-    object_frames.push_back(robot::objectFrame(robot, object));
+  // per world (the scene alone when none), every object's frame, and when the world begins
+  std::vector<std::vector<robot::FrameRef>> object_frames;
+  std::vector<double> world_begins;
+  for (const robot::Scene* world : worldScenes(scene, worlds)) {
+    object_frames.emplace_back();
+    for (const auto& object : world->objects)
+      object_frames.back().push_back(robot::objectFrame(robot, object));
+  }
+  for (const auto& world : worlds) world_begins.push_back(motion.node_times.at(world.segment.start().id));
   std::vector<const robot::Manipulator*> tcps;
   for (const auto& m : robot.manipulators())
     if (isChannelName(m.name, 'H')) tcps.push_back(&m);
@@ -85,13 +104,16 @@ learning::Demonstration recordDemonstration(const robot::RobotModel& robot,
   for (const auto& sensor : sensors) demo.sensor_frames[sensor] = "world";
 
   robot::RobotData data(robot);
-  for (const Eigen::VectorXd& q : motion.configurations) {
+  std::size_t world = 0;
+  for (std::size_t i = 0; i < motion.configurations.size(); ++i) {
+    const Eigen::VectorXd& q = motion.configurations[i];
+    while (world + 1 < world_begins.size() && world_begins[world + 1] <= motion.times[i]) ++world;
     robot::forwardKinematics(robot, data, q);
     for (const auto* m : tcps)
       demo.poses[m->name].push_back(noisyPose(robot::tcpPose(robot, data, *m), noise, rng));
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
       demo.poses[scene.objects[o].name].push_back(
-          noisyPose(robot::framePose(data, object_frames[o]), noise, rng));
+          noisyPose(robot::framePose(data, object_frames[world][o]), noise, rng));
     }
     for (const auto* hand : hands)
       demo.joints[hand->name].push_back(noisyJoints(q, hand->q_indices, noise.joint_rad, rng));

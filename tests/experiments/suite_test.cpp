@@ -40,7 +40,8 @@ TEST(SuiteTest, ProjectSuiteHasThePapersExperiments) {
   EXPECT_DOUBLE_EQ(*a.paper_tdcsp.success, 0.90);
   for (const Experiment& e : suite.experiments) {
     EXPECT_FALSE(e.planners.empty()) << e.id;
-    EXPECT_TRUE(e.paper_tdcsp.success.has_value()) << e.id;
+    // every row is the paper's but our pick and place, which has no figure there
+    EXPECT_EQ(e.paper_tdcsp.success.has_value(), e.id != "PP") << e.id;
   }
 }
 

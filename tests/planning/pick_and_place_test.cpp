@@ -145,6 +145,46 @@ TEST_F(ForceGraspTest, AGraspThatIsNeverMadeLeavesTheBlockBehind) {
   EXPECT_GT(report.violation->time, solved_->path.node_times.at("grasped"));
 }
 
+TEST(PickPlaceTest, PutsTheCupDownWhereTheTargetIsAndTheValidatorAgrees) {
+  const PlanningData data("data/strategies/pick_place.yaml");
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const SolvedPlan solved = solve(data, seed);
+    ASSERT_TRUE(solved.plan.solved()) << "seed " << seed << ": " << solved.plan.message;
+    EXPECT_TRUE(test::passesValidator(solved.path, data)) << "seed " << seed;
+    const robot::SceneObject& cup = *solved.plan.worlds.back().scene.findObject("Cup");
+    EXPECT_FALSE(cup.held_by) << "released at the end";
+    const Eigen::Vector3d start = data.scene.findObject("Cup")->pose.translation();
+    EXPECT_GT((cup.pose.translation() - start).head<2>().norm(), 0.2);  // carried elsewhere
+    // the left arm and hand never move
+    for (const int i : *data.robot.findGroup("H1")) {
+      EXPECT_EQ(solved.plan.configurations.back()[i], data.start[i]);
+    }
+  }
+}
+
+TEST(PickPlaceTest, ACupThatMovesAfterItsReleaseIsRefused) {
+  const PlanningData data("data/strategies/pick_place.yaml");
+  const SolvedPlan solved = solve(data, 1);
+  ASSERT_TRUE(solved.plan.solved()) << solved.plan.message;
+  validation::Trajectory trajectory = test::toTrajectory(solved.path, data);
+  trajectory.points.back().objects.at("Cup").translation().y() += 0.005;
+  const auto report = check(data, data.expanded, trajectory);
+  ASSERT_FALSE(report.valid());
+  EXPECT_EQ(report.violation->kind, validation::ViolationKind::kObjectPose);
+  EXPECT_THAT(report.violation->what, HasSubstr("Cup moved while standing since node placed"));
+  // and one never let go: it rises with the hand, and the end's "hand above the cup" fails
+  strategy::StrategyGraph kept = data.expanded;
+  const auto placed = kept.nodeIndex("placed");
+  ASSERT_TRUE(placed);
+  kept.nodes[*placed].detach.clear();
+  validation::Trajectory bare = test::toTrajectory(solved.path, data);
+  for (auto& point : bare.points) point.objects.clear();
+  const auto kept_report = check(data, kept, bare);
+  ASSERT_FALSE(kept_report.valid());
+  EXPECT_EQ(kept_report.violation->kind, validation::ViolationKind::kConstraint);
+  EXPECT_EQ(kept_report.violation->where, "node end");
+}
+
 TEST(PickAndPlaceInputTest, RefusesGraspsTheSegmentsCannotPlan) {
   PlanningData data("data/strategies/force_grasp.yaml");
   strategy::StrategyGraph graph = data.expanded;

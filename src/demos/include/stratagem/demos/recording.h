@@ -3,10 +3,12 @@
 /// sensor noise: what a motion-capture system and data gloves would have seen.
 
 #include <string>
+#include <vector>
 
 #include "stratagem/core/rng.h"
 #include "stratagem/demos/human_timing.h"
 #include "stratagem/learning/demonstration.h"
+#include "stratagem/planning/planner.h"
 #include "stratagem/robot/robot_model.h"
 #include "stratagem/robot/scene.h"
 
@@ -32,10 +34,12 @@ void checkNoiseOptions(const NoiseOptions& options);
 /// force-aware segmenter sees a realistic, uninformative channel). Noise as `noise` says, drawn
 /// from `rng`; a pose's rotation noise is the exponential of a rotation vector with independent
 /// normal components. keyframes = motion.keyframes(). Throws UsageError when motion has fewer than
-/// 2 samples.
+/// 2 samples. With the worlds of the plan the motion re-times (a strategy that grasps or
+/// releases), each object moves as its world says from the time of the world's start node on.
 learning::Demonstration recordDemonstration(const robot::RobotModel& robot,
                                             const robot::Scene& scene, const HumanMotion& motion,
                                             const NoiseOptions& noise, const std::string& name,
-                                            Rng& rng);
+                                            Rng& rng,
+                                            const std::vector<planning::PlanWorld>& worlds = {});
 
 }  // namespace stratagem::demos
