@@ -442,26 +442,43 @@ DistanceResult minimumDistance(const CollisionModel& model, CollisionData& data,
   return closestPair(d);
 }
 
-double distance(const CollisionModel& model, CollisionData& data, const RobotData& robot_data,
-                BodyId a, BodyId b) {
-  Data& d = data.impl();
+/// The largest of `measure` over the geometry pairs of bodies a and b, both placed first.
+template <class Measure>
+double overGeometryPairs(const CollisionModel& model, Data& d, const RobotData& robot_data,
+                         BodyId a, BodyId b, double initial, Measure measure) {
   requireMatch(model, d, robot_data);
   const Model& m = model.impl();
   const auto bodies = static_cast<BodyId>(m.bodies.size());
-  if (a < 0 || b < 0 || a >= bodies || b >= bodies) throw UsageError("distance: no such body");
+  if (a < 0 || b < 0 || a >= bodies || b >= bodies) throw UsageError("no such collision body");
   if (b < a) std::swap(a, b);  // geometries in the order the broad-phase queries use
   for (BodyId body : {a, b}) {
     for (int g = m.first_geometry[body]; g < m.first_geometry[body + 1]; ++g) {
       if (m.geometries[g].link >= 0) placeGeometry(d, g, robot_data);
     }
   }
-  double best = kInf;
+  double best = initial;
   for (int ga = m.first_geometry[a]; ga < m.first_geometry[a + 1]; ++ga) {
     for (int gb = m.first_geometry[b]; gb < m.first_geometry[b + 1]; ++gb) {
-      best = std::min(best, geometryDistance(d, d.objects[ga].get(), d.objects[gb].get()));
+      best = measure(best, d.objects[ga].get(), d.objects[gb].get());
     }
   }
   return best;
+}
+
+double distance(const CollisionModel& model, CollisionData& data, const RobotData& robot_data,
+                BodyId a, BodyId b) {
+  Data& d = data.impl();
+  return overGeometryPairs(model, d, robot_data, a, b, kInf, [&](double best, auto* o1, auto* o2) {
+    return std::min(best, geometryDistance(d, o1, o2));
+  });
+}
+
+double penetrationDepth(const CollisionModel& model, CollisionData& data,
+                        const RobotData& robot_data, BodyId a, BodyId b) {
+  Data& d = data.impl();
+  return overGeometryPairs(model, d, robot_data, a, b, 0.0, [&](double best, auto* o1, auto* o2) {
+    return std::max(best, contactDepth(d, o1, o2));
+  });
 }
 
 double distance(const CollisionModel& model, CollisionData& data, const RobotData& robot_data,

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <memory>
+#include <sstream>
 
 #include "stratagem/constraints/domain_constraint.h"
 #include "stratagem/core/error.h"
@@ -345,6 +347,13 @@ const std::string& jointName(const robot::RobotModel& robot, int i) {
   return robot.joints()[robot.activeJoints()[i]].name;
 }
 
+/// A length in millimetres for messages ("6 mm", "0.5 mm").
+std::string millimetres(double metres) {
+  std::ostringstream text;
+  text << std::setprecision(3) << metres * 1000 << " mm";
+  return text.str();
+}
+
 /// A collision model of one world with the contacts of some arcs allowed, and its buffers.
 struct CollisionWorld {
   CollisionWorld(const robot::RobotModel& robot, const robot::Scene& scene,
@@ -433,8 +442,14 @@ class SampleChecker {
     const robot::CollisionReport report =
         robot::checkCollisions(collision.model, collision.data, data_);
     const auto& pair = report.colliding.front();
-    return Violation{ViolationKind::kCollision, t, "",
-                     "collision " + pair.name_a + " <-> " + pair.name_b, 0.0};
+    const double depth =
+        robot::penetrationDepth(collision.model, collision.data, data_, pair.a, pair.b);
+    const double allowed = collision.model.allowedDepth(pair.a, pair.b);
+    return Violation{
+        ViolationKind::kCollision, t, "",
+        "collision " + pair.name_a + " <-> " + pair.name_b +
+            (allowed >= 0 ? " (deeper than the " + millimetres(allowed) + " allowed)" : ""),
+        depth};
   }
 
   std::optional<Violation> checkConstraint(double t, const Span& span, const CheckedConstraint& c,

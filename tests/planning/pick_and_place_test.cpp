@@ -129,6 +129,8 @@ TEST_F(ForceGraspTest, AContactOutsideTheArcsThatAllowItIsACollision) {
   EXPECT_EQ(report.violation->kind, validation::ViolationKind::kCollision);
   EXPECT_THAT(report.violation->what, HasSubstr("Block"));
   EXPECT_GT(report.violation->time, solved_->path.node_times.at("grasp"));
+  EXPECT_GT(report.violation->amount, 0);      // how deep, in metres
+  EXPECT_LE(report.violation->amount, 0.006);  // within what the descent allows
 }
 
 TEST_F(ForceGraspTest, AGraspThatIsNeverMadeLeavesTheBlockBehind) {

@@ -418,6 +418,14 @@ TEST_F(CollisionTest, AllowedContactsInterpenetrateUpToTheirDepthOnly) {
            std::find(names.begin(), names.end(), NamePair{"Wall", "Block"}) != names.end();
   };
   EXPECT_TRUE(collides({}));
+  {
+    const CollisionModel model(robot_, scene);
+    CollisionData data(model);
+    EXPECT_NEAR(penetrationDepth(model, data, d, *model.findBody("Block"), *model.findBody("Wall")),
+                0.003, 1e-6);
+    EXPECT_EQ(penetrationDepth(model, data, d, *model.findBody("Ball"), *model.findBody("Wall")),
+              0);
+  }
   EXPECT_FALSE(collides({{"Block", "Wall", 0.005}}));
   EXPECT_FALSE(collides({{"Wall", "Block", 0.005}}));  // either order
   EXPECT_TRUE(collides({{"Block", "Wall", 0.001}}));   // 3 mm is deeper than 1 mm

@@ -172,6 +172,11 @@ DistanceResult minimumDistance(const CollisionModel& model, CollisionData& data,
 double distance(const CollisionModel& model, CollisionData& data, const RobotData& robot_data,
                 BodyId a, BodyId b);
 
+/// How deep two bodies interpenetrate (checked pair or not), metres: the deepest of FCL's
+/// contacts between their shapes; 0 when they do not overlap. Places only these two bodies.
+double penetrationDepth(const CollisionModel& model, CollisionData& data,
+                        const RobotData& robot_data, BodyId a, BodyId b);
+
 /// The distance between two bodies by name; throws UsageError for a name that is no body.
 double distance(const CollisionModel& model, CollisionData& data, const RobotData& robot_data,
                 std::string_view a, std::string_view b);

@@ -69,7 +69,8 @@ struct Violation {
   /// still", "velocity limit of J".
   std::string what;
   /// Seconds beyond a window or duration, the error norm of a constraint, rad (m) beyond a
-  /// joint limit or away from the held value, rad/s (m/s) over a velocity limit; 0 for a contact.
+  /// joint limit or away from the held value, rad/s (m/s) over a velocity limit, metres of
+  /// interpenetration for a collision, metres plus radians an object pose is off by.
   double amount = 0;
 };
 
@@ -108,8 +109,8 @@ std::vector<double> motionReach(const robot::RobotModel& robot, const robot::Sce
 /// joint limits, collision, then for every span containing it (nodes, then arcs, in the strategy's
 /// order) the held-still joints and the constraints; after each sample, the velocity limits of the
 /// trajectory segments that start at or before it (so a segment starting at t is checked after the
-/// sample at t and before any later one). Stops at the first violation. A collision's amount is 0
-/// (penetration depth is not computed).
+/// sample at t and before any later one). Stops at the first violation. A collision's amount is how
+/// deep the pair interpenetrates (FCL's contact depth; 0 for a touch).
 ///
 /// Held still: on an arc with `moving`, every configuration index that no listed group moves
 /// (RobotModel::findGroup; mimic joints follow their leaders and are not checked themselves)
