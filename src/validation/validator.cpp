@@ -424,15 +424,22 @@ class SampleChecker {
 
   /// The collision model of `world` with the contacts of the arcs that cover t allowed.
   CollisionWorld& collisionAt(double t, std::size_t world) {
-    std::vector<bool> active;
-    std::vector<robot::AllowedContact> allowed;
     const double tolerance = options_.time_tolerance_s;
-    for (const ContactSpan& span : contacts_) {
-      active.push_back(t >= span.from - tolerance && t <= span.to + tolerance);
-      if (active.back()) allowed.insert(allowed.end(), span.contacts.begin(), span.contacts.end());
+    key_.first = world;
+    key_.second.resize(contacts_.size());
+    for (std::size_t k = 0; k < contacts_.size(); ++k) {
+      key_.second[k] = t >= contacts_[k].from - tolerance && t <= contacts_[k].to + tolerance;
     }
-    auto& slot = collision_[{world, active}];
-    if (!slot) slot = std::make_unique<CollisionWorld>(robot_, worlds_[world].scene, allowed);
+    auto& slot = collision_[key_];
+    if (!slot) {
+      std::vector<robot::AllowedContact> allowed;
+      for (std::size_t k = 0; k < contacts_.size(); ++k) {
+        if (key_.second[k]) {
+          allowed.insert(allowed.end(), contacts_[k].contacts.begin(), contacts_[k].contacts.end());
+        }
+      }
+      slot = std::make_unique<CollisionWorld>(robot_, worlds_[world].scene, allowed);
+    }
     return *slot;
   }
 
@@ -470,6 +477,7 @@ class SampleChecker {
   ValidationOptions options_;
   /// By world and which contact spans are active.
   std::map<std::pair<std::size_t, std::vector<bool>>, std::unique_ptr<CollisionWorld>> collision_;
+  std::pair<std::size_t, std::vector<bool>> key_;  ///< the key of the last sample (a buffer)
 };
 
 /// The first recorded object pose (TrajectoryPoint::objects) that differs from the one the
