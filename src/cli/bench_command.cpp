@@ -10,6 +10,7 @@
 #include "cli_output.h"
 #include "commands.h"
 #include "stratagem/core/error.h"
+#include "stratagem/core/file_output.h"
 #include "stratagem/experiments/bench_report.h"
 #include "stratagem/experiments/bench_runner.h"
 #include "stratagem/experiments/suite.h"
@@ -109,9 +110,7 @@ int runBench(const BenchCommandOptions& options) {
     }
   }
   if (options.json) {
-    std::ofstream out(*options.json);
-    out << experiments::benchJson(suite, result, runner, machine);
-    if (!out) throw InputError({options.json->string()}, "cannot write the benchmark JSON");
+    writeFileAtomically(*options.json, experiments::benchJson(suite, result, runner, machine));
     std::cout << "results: " << options.json->string() << "\n";
   }
   return refused > 0 ? kExitNegative : kExitOk;

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "stratagem/core/error.h"
+#include "stratagem/core/file_output.h"
 #include "stratagem/strategy/dot_export.h"
 #include "stratagem/strategy/hierarchy.h"
 #include "stratagem/strategy/strategy_io.h"
@@ -24,25 +25,22 @@ std::string formatOf(const std::filesystem::path& output) {
                    output.string());
 }
 
-void writeText(const std::filesystem::path& output, const std::string& text) {
-  std::ofstream out(output);
-  out << text;
-  if (!out) throw InputError({output.string()}, "cannot write the output file");
-}
-
 void render(const std::filesystem::path& output, const std::string& format,
             const std::string& dot) {
   if (std::system("command -v dot >/dev/null 2>&1") != 0) {
     throw InputError({}, "Graphviz's `dot` is not installed; write a .dot file instead", "--output",
                      output.string());
   }
-  const std::string command = fmt::format("dot -T{} -o '{}'", format, output.string());
+  const std::filesystem::path temporary = temporaryPathBeside(output);
+  const std::string command = fmt::format("dot -T{} -o '{}'", format, temporary.string());
   FILE* pipe = ::popen(command.c_str(), "w");
   if (pipe == nullptr) throw InputError({}, "cannot start Graphviz", "--output", output.string());
   std::fwrite(dot.data(), 1, dot.size(), pipe);
   if (::pclose(pipe) != 0) {
+    std::filesystem::remove(temporary);
     throw InputError({output.string()}, "Graphviz failed to render the graph");
   }
+  moveIntoPlace(temporary, output);
 }
 
 }  // namespace
@@ -55,7 +53,7 @@ int runDot(const DotOptions& options) {
   if (!options.output) {
     std::cout << dot;
   } else if (format == "dot") {
-    writeText(*options.output, dot);
+    writeFileAtomically(*options.output, dot);
   } else {
     render(*options.output, format, dot);
   }

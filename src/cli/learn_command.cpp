@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "stratagem/core/error.h"
+#include "stratagem/core/file_output.h"
 #include "stratagem/learning/alignment.h"
 #include "stratagem/learning/demonstration.h"
 #include "stratagem/learning/segmenter.h"
@@ -68,12 +69,6 @@ std::vector<std::vector<double>> keyframesOf(const std::vector<learning::Demonst
   return learning::alignDemonstrations(model, demos, options.alignment).keyframes;
 }
 
-void writeText(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw InputError({file.string()}, "cannot write the file");
-}
-
 void printSummary(const learning::LearnedStrategy& learned) {
   const auto& graph = learned.strategy;
   std::cout << fmt::format("{} nodes, {} arcs\n", graph.nodes.size(), graph.arcs.size());
@@ -112,7 +107,8 @@ int runLearn(LearnOptions options) {
   const learning::LearnedStrategy learned =
       learning::learnStrategy(demos, keyframes, options.learning);
   strategy::writeStrategy(options.output, learned.strategy);
-  if (options.report) writeText(*options.report, learning::learnReportJson(learned.report));
+  if (options.report)
+    writeFileAtomically(*options.report, learning::learnReportJson(learned.report));
   printSummary(learned);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

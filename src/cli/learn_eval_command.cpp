@@ -13,6 +13,7 @@
 #include "cli_output.h"
 #include "commands.h"
 #include "stratagem/core/error.h"
+#include "stratagem/core/file_output.h"
 #include "stratagem/demos/learn_eval.h"
 #include "stratagem/learning/segmenter.h"
 #include "stratagem/robot/scene.h"
@@ -196,9 +197,7 @@ Json seedsJson(const demos::LearnEvalSeedsResult& result, const std::string& nam
 }
 
 void writeJson(const Json& json, const std::filesystem::path& path) {
-  std::ofstream out(path);
-  out << json.dump(2) << "\n";
-  if (!out) throw InputError({path.string()}, "cannot write the JSON file");
+  writeFileAtomically(path, json.dump(2) + "\n");
 }
 
 robot::Scene planSceneOf(const LearnEvalCommandOptions& options, const StrategyFiles& files) {

@@ -1,5 +1,6 @@
 #include <fstream>
 
+#include "stratagem/core/file_output.h"
 #include "stratagem/learning/demonstration.h"
 #include "stratagem/yaml_io/yaml_writer.h"
 
@@ -106,19 +107,14 @@ std::string yamlText(const Demonstration& demo, const fs::path& folder) {
   return std::string(out.c_str()) + "\n";
 }
 
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream stream(file);
-  if (!(stream << text)) throw InputError({file.string()}, "cannot write demonstration file");
-}
-
 }  // namespace
 
 std::filesystem::path writeDemonstration(const std::filesystem::path& folder,
                                          const Demonstration& demo) {
   requireWritable(demo);
   const fs::path csv = folder / (demo.name + ".csv");
-  writeText(csv, csvText(demo));
-  writeText(folder / (demo.name + ".yaml"), yamlText(demo, folder));
+  writeFileAtomically(csv, csvText(demo));
+  writeFileAtomically(folder / (demo.name + ".yaml"), yamlText(demo, folder));
   return csv;
 }
 

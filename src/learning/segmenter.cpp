@@ -1,4 +1,5 @@
 #include "stratagem/learning/segmenter.h"
+#include "stratagem/core/file_output.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -369,9 +370,7 @@ void saveSegmenter(const SegmenterModel& model, const std::filesystem::path& fil
                      {"scale", toVector(model.scale)},
                      {"weights", toVector(model.weights)},
                      {"bias", model.bias}};
-  std::ofstream out(file);
-  out << root.dump(2) << '\n';
-  if (!out) fail(file.string(), "cannot write the file", "");
+  writeFileAtomically(file, root.dump(2) + "\n");
 }
 
 SegmenterModel loadSegmenter(const std::filesystem::path& file) {

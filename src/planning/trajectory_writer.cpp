@@ -1,4 +1,5 @@
 #include "stratagem/planning/trajectory_writer.h"
+#include "stratagem/core/file_output.h"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -46,9 +47,7 @@ std::string trajectoryJson(const TimedPath& path, const std::string& strategy,
 void writeTrajectory(const std::filesystem::path& file, const TimedPath& path,
                      const std::string& strategy, const robot::RobotModel& robot,
                      const PlannerRecord& planner) {
-  std::ofstream out(file);
-  out << trajectoryJson(path, strategy, robot, planner);
-  if (!out) throw InputError({file.string()}, "cannot write the trajectory file");
+  writeFileAtomically(file, trajectoryJson(path, strategy, robot, planner));
 }
 
 }  // namespace stratagem::planning

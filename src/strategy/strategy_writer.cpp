@@ -1,5 +1,6 @@
 #include <fstream>
 
+#include "stratagem/core/file_output.h"
 #include "stratagem/strategy/strategy_io.h"
 #include "stratagem/yaml_io/yaml_writer.h"
 
@@ -200,8 +201,7 @@ std::string strategyYaml(const StrategyGraph& graph, const std::filesystem::path
 
 void writeStrategy(const std::filesystem::path& file, const StrategyGraph& graph) {
   const std::string text = strategyYaml(graph, file.parent_path());
-  std::ofstream stream(file);
-  if (!(stream << text)) throw InputError({file.string()}, "cannot write strategy file");
+  writeFileAtomically(file, text);
 }
 
 }  // namespace stratagem::strategy

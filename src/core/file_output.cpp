@@ -1,0 +1,68 @@
+#include "stratagem/core/file_output.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "stratagem/core/error.h"
+
+namespace stratagem {
+namespace {
+
+[[noreturn]] void failWriting(const std::filesystem::path& file, const std::string& why) {
+  throw InputError({file.string()}, "cannot write the file: " + why);
+}
+
+/// Writes all of `text` to the open descriptor; false (errno set) on failure.
+bool writeAll(int fd, std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t written = ::write(fd, text.data(), text.size());
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    text.remove_prefix(static_cast<std::size_t>(written));
+  }
+  return true;
+}
+
+}  // namespace
+
+std::filesystem::path temporaryPathBeside(const std::filesystem::path& file) {
+  static std::atomic<unsigned long> counter{0};
+  const std::string name = "." + file.filename().string() + ".tmp-" + std::to_string(::getpid()) +
+                           "-" + std::to_string(counter++);
+  return file.parent_path() / name;
+}
+
+void moveIntoPlace(const std::filesystem::path& temporary, const std::filesystem::path& file) {
+  if (std::rename(temporary.c_str(), file.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(temporary.c_str());
+    failWriting(file, why);
+  }
+}
+
+void writeFileAtomically(const std::filesystem::path& file, std::string_view text) {
+  const std::filesystem::path temporary = temporaryPathBeside(file);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) failWriting(file, std::strerror(errno));
+  const bool written = writeAll(fd, text) && ::fsync(fd) == 0;
+  const std::string why = written ? "" : std::strerror(errno);
+  if (::close(fd) != 0 && written) {
+    std::remove(temporary.c_str());
+    failWriting(file, std::strerror(errno));
+  }
+  if (!written) {
+    std::remove(temporary.c_str());
+    failWriting(file, why);
+  }
+  moveIntoPlace(temporary, file);
+}
+
+}  // namespace stratagem
