@@ -1,6 +1,11 @@
 // `stratagem bench`: the paper's experiments as a benchmark (Table II), ours beside the paper's.
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <optional>
 
 #include <algorithm>
 #include <fstream>
@@ -76,12 +81,72 @@ experiments::BenchOptions runnerOptions(const BenchCommandOptions& options) {
   return runner;
 }
 
+/// Set by SIGINT and SIGTERM while a benchmark runs.
+std::atomic<bool> interrupted{false};
+
+extern "C" void onInterrupt(int) { interrupted = true; }
+
+/// SIGINT and SIGTERM set `interrupted` while this lives (the previous handlers come back).
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    interrupted = false;
+    previous_int_ = std::signal(SIGINT, onInterrupt);
+    previous_term_ = std::signal(SIGTERM, onInterrupt);
+  }
+  ~InterruptGuard() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  void (*previous_int_)(int);
+  void (*previous_term_)(int);
+};
+
+/// Appends lines to a run log, each in one write (O_APPEND), so a kill cuts at most the last.
+class RunLog {
+ public:
+  /// Opens `file`, emptied unless `keep`.
+  RunLog(const std::filesystem::path& file, bool keep) : file_(file) {
+    fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (keep ? 0 : O_TRUNC),
+                 0644);
+    if (fd_ < 0) throw InputError({file.string()}, "cannot write the run log");
+  }
+  ~RunLog() { ::close(fd_); }
+  RunLog(const RunLog&) = delete;
+  RunLog& operator=(const RunLog&) = delete;
+  /// Appends one line.
+  void append(const std::string& line) {
+    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+      throw InputError({file_.string()}, "cannot append to the run log");
+  }
+
+ private:
+  std::filesystem::path file_;
+  int fd_ = -1;
+};
+
 }  // namespace
 
 int runBench(const BenchCommandOptions& options) {
   experiments::BenchOptions runner = runnerOptions(options);
   const experiments::Suite suite = experiments::selectExperiments(
       experiments::loadSuite(options.suite), options.experiments, options.planners);
+  const std::optional<std::filesystem::path> json = options.resume ? options.resume : options.json;
+  std::optional<RunLog> log;
+  if (json) {
+    const std::filesystem::path file = experiments::runLogOf(*json);
+    if (options.resume) runner.done = experiments::readRunLog(suite, file);
+    log.emplace(file, options.resume.has_value());
+    runner.finished = [&](const experiments::RunOutcome& run) {
+      log->append(experiments::runLine(suite, run));
+    };
+  }
+  const InterruptGuard guard;
+  runner.cancel = &interrupted;
   std::size_t rows = 0;
   for (const auto& e : suite.experiments) rows += e.planners.size();
   std::cerr << fmt::format(
@@ -91,6 +156,11 @@ int runBench(const BenchCommandOptions& options) {
   runner.progress = [&bar](const experiments::BenchProgress& p) { bar.show(p); };
   const experiments::BenchResult result = experiments::runBench(suite, runner);
   bar.clear();
+  if (result.interrupted) {
+    std::cout << fmt::format("interrupted: the table holds the {} run(s) that finished{}\n\n",
+                             result.runs.size(),
+                             json ? "; resume with --resume " + json->string() : "");
+  }
 
   const std::string machine = experiments::machineDescription();
   const std::string baseline =
@@ -109,10 +179,11 @@ int runBench(const BenchCommandOptions& options) {
                                row.planner, row.first_failure);
     }
   }
-  if (options.json) {
-    writeFileAtomically(*options.json, experiments::benchJson(suite, result, runner, machine));
-    std::cout << "results: " << options.json->string() << "\n";
+  if (json) {
+    writeFileAtomically(*json, experiments::benchJson(suite, result, runner, machine));
+    std::cout << "results: " << json->string() << "\n";
   }
+  if (result.interrupted) return kExitInterrupted;
   return refused > 0 ? kExitNegative : kExitOk;
 }
 

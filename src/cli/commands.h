@@ -20,7 +20,12 @@ class App;
 namespace stratagem::cli {
 
 /// Exit codes shared by every subcommand.
-enum ExitCode : int { kExitOk = 0, kExitNegative = 1, kExitBadInput = 2 };
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitNegative = 1,
+  kExitBadInput = 2,
+  kExitInterrupted = 130,  ///< stopped by SIGINT or SIGTERM (128 + SIGINT, as shells report)
+};
 
 /// Options of `stratagem consistent`.
 struct ConsistentOptions {
@@ -106,11 +111,13 @@ struct BenchCommandOptions {
   int threads = 0;                            ///< runs at once; 0: one per core
   planning::PlannerParameters parameters;     ///< for every run (the seed is the run's)
   std::optional<std::filesystem::path> json;  ///< write stratagem.bench/1 JSON here
-  bool markdown = false;                      ///< print the table as Markdown
+  /// Resume the benchmark whose JSON goes here: skip the runs its run log holds.
+  std::optional<std::filesystem::path> resume;
+  bool markdown = false;  ///< print the table as Markdown
 };
 
 /// `stratagem bench`: runs the suite and prints Table II beside the paper's figures (exit 1
-/// when the validator refused a solution).
+/// when the validator refused a solution, 130 when SIGINT or SIGTERM stopped it).
 int runBench(const BenchCommandOptions& options);
 
 /// The planner's tuning options (tick, step, projection, seed, ...), shared by the commands that

@@ -8,6 +8,7 @@
 
 #include "cli_output.h"
 #include "commands.h"
+#include "option_checks.h"
 
 namespace {
 
@@ -29,7 +30,7 @@ CLI::App* addConsistent(CLI::App& app, ConsistentOptions& options) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--budget", options.budget_s, "Search time budget in seconds")
-      ->check(CLI::PositiveNumber)
+      ->check(budgetSeconds())
       ->capture_default_str();
   return cmd;
 }
@@ -142,12 +143,12 @@ CLI::App* addPlan(CLI::App& app, PlanOptions& options) {
       ->capture_default_str();
   cmd->add_option("--budget", options.budget_s, "Planning time budget, seconds")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(budgetSeconds());
   addPlannerParameters(cmd, options.parameters);
   cmd->add_option("--acceleration", options.acceleration,
                   "Joint acceleration limit of the timing, rad/s^2")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveFinite("an acceleration in rad/s^2"));
   cmd->add_flag("!--no-shortcut", options.shortcut, "Keep the path as planned");
   cmd->add_flag("!--no-retime", options.retime, "Keep the planner's tick timing");
   addPackagePaths(cmd, options.package_paths);
@@ -210,10 +211,15 @@ CLI::App* addBench(CLI::App& app, BenchCommandOptions& options) {
       "median, p10 and p90 planning time of the successful runs, and the paper's figures\n"
       "beside them (TDCSP-RRT for tdcsp-birrt/tdcsp-rrt, RRT for birrt; the paper's budget was\n"
       "20 s on a Core 2 Duo 2.4 GHz). Runs are spread over --threads (one run per thread):\n"
-      "a run's result does not depend on it. Exit 0, or 1 when the validator refused a\n"
-      "solution, 2 on bad input.\n\n"
+      "a run's result does not depend on it. With --json FILE every run is appended to\n"
+      "FILE.runs.jsonl as it ends; Ctrl-C (SIGINT) or SIGTERM stops the benchmark: no run\n"
+      "starts after it, the running ones are abandoned, and the table and FILE hold what\n"
+      "finished. --resume FILE then runs only what is missing (give the same options) and\n"
+      "ends with the table of the whole. Exit 0, or 1 when the validator refused a solution,\n"
+      "2 on bad input, 130 when interrupted.\n\n"
       "Examples:\n  stratagem bench --experiments A,D2.1 --runs 20\n"
-      "  stratagem bench --runs 100 --json bench.json --markdown");
+      "  stratagem bench --runs 100 --json bench.json --markdown\n"
+      "  stratagem bench --runs 100 --resume bench.json --markdown");
   cmd->add_option("--suite", options.suite, "Suite YAML: experiments, planners, paper figures")
       ->capture_default_str();
   cmd->add_option("--experiments", options.experiments, "Experiment ids to run (default: all)")
@@ -232,7 +238,12 @@ CLI::App* addBench(CLI::App& app, BenchCommandOptions& options) {
       ->capture_default_str();
   cmd->add_option("--threads", options.threads, "Runs at once, one per thread (0: one per core)")
       ->capture_default_str();
-  cmd->add_option("--json", options.json, "Write the results as stratagem.bench/1 JSON");
+  auto* json = cmd->add_option(
+      "--json", options.json,
+      "Write the results as stratagem.bench/1 JSON (and each run to FILE.runs.jsonl)");
+  cmd->add_option("--resume", options.resume,
+                  "Resume the benchmark of this JSON file: run what FILE.runs.jsonl lacks")
+      ->excludes(json);
   cmd->add_flag("--markdown", options.markdown, "Print the table as Markdown");
   addPlannerParameters(cmd, options.parameters);
   return cmd;

@@ -241,7 +241,7 @@ validation::Trajectory asTrueTrajectory(const planning::Plan& plan,
   validation::Trajectory trajectory;
   trajectory.strategy = truth.name;
   for (std::size_t k = 0; k < path.times.size(); ++k)
-    trajectory.points.push_back({path.times[k], path.configurations[k]});
+    trajectory.points.push_back({path.times[k], path.configurations[k], {}});
   for (std::size_t i = 0; i < truth.nodes.size(); ++i)
     trajectory.node_times[truth.nodes[i].id] =
         path.node_times.at(learned.nodes[static_cast<std::size_t>(node_map[i])].id);

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 namespace stratagem::experiments {
@@ -62,12 +63,13 @@ std::vector<std::vector<std::string>> tableCells(const Suite& suite, const Bench
   for (const RowSummary& row : result.rows) {
     const Experiment& experiment = suite.experiments[row.experiment];
     const PaperFigure* figure = paperFigureFor(experiment, row.planner);
-    const bool unsupported = row.unsupported == row.runs;
+    const bool unsupported = row.runs > 0 && row.unsupported == row.runs;
     cells.push_back(
         {experiment.title.empty() ? experiment.id : experiment.id + " " + experiment.title,
          row.planner,
-         unsupported
-             ? "unsupported"
+         unsupported ? "unsupported"
+         : row.runs == 0
+             ? "not run"
              : fmt::format("{}/{} ({})", row.successes, row.runs, percent(row.successRate())),
          paperSuccess(figure), row.time ? seconds(row.time->median) : "–",
          row.time ? seconds(row.time->p10) : "–", row.time ? seconds(row.time->p90) : "–",
@@ -135,6 +137,23 @@ std::string formatTable(const Suite& suite, const BenchResult& result, TableStyl
   return table;
 }
 
+namespace {
+
+/// The run as JSON (the entries of "results", plus the planner's counters).
+nlohmann::json runJson(const Suite& suite, const RunOutcome& run) {
+  return {{"experiment", suite.experiments[run.experiment].id},
+          {"planner", run.planner},
+          {"seed", run.seed},
+          {"status", planning::toString(run.status)},
+          {"valid", run.valid},
+          {"time_s", run.time_s},
+          {"iterations", run.stats.iterations},
+          {"tree_nodes", run.stats.tree_nodes},
+          {"failure", run.failure}};
+}
+
+}  // namespace
+
 std::string benchJson(const Suite& suite, const BenchResult& result, const BenchOptions& options,
                       const std::string& machine) {
   nlohmann::json rows = nlohmann::json::array();
@@ -159,22 +178,75 @@ std::string benchJson(const Suite& suite, const BenchResult& result, const Bench
     rows.push_back(std::move(entry));
   }
   nlohmann::json runs = nlohmann::json::array();
-  for (const RunOutcome& run : result.runs) {
-    runs.push_back({{"experiment", suite.experiments[run.experiment].id},
-                    {"planner", run.planner},
-                    {"seed", run.seed},
-                    {"status", planning::toString(run.status)},
-                    {"valid", run.valid},
-                    {"time_s", run.time_s},
-                    {"iterations", run.stats.iterations},
-                    {"tree_nodes", run.stats.tree_nodes},
-                    {"failure", run.failure}});
-  }
+  for (const RunOutcome& run : result.runs) runs.push_back(runJson(suite, run));
   const nlohmann::json document{
       {"format", "stratagem.bench/1"}, {"machine", machine},      {"date", todayUtc()},
       {"budget_s", options.budget_s},  {"runs", options.runs},    {"threads", options.threads},
       {"wall_s", result.wall_s},       {"rows", std::move(rows)}, {"results", std::move(runs)}};
   return document.dump(2) + "\n";
+}
+
+namespace {
+
+planning::PlanStatus statusNamed(const std::string& name, const SourceLocation& where) {
+  using planning::PlanStatus;
+  for (PlanStatus status :
+       {PlanStatus::kSolved, PlanStatus::kTimeout, PlanStatus::kInvalidStart,
+        PlanStatus::kInvalidGoal, PlanStatus::kTemporallyInconsistent, PlanStatus::kUnsupported}) {
+    if (planning::toString(status) == name) return status;
+  }
+  throw InputError(where, "unknown planner status", "status", name);
+}
+
+/// The run of one log line, or nullopt when its experiment is not in the suite.
+std::optional<RunOutcome> runOfLine(const Suite& suite, const std::string& text,
+                                    const SourceLocation& where) {
+  const nlohmann::json line = nlohmann::json::parse(text);
+  const std::string id = line.at("experiment").get<std::string>();
+  const auto experiment = std::find_if(suite.experiments.begin(), suite.experiments.end(),
+                                       [&](const Experiment& e) { return e.id == id; });
+  if (experiment == suite.experiments.end()) return std::nullopt;
+  RunOutcome run;
+  run.experiment = static_cast<std::size_t>(experiment - suite.experiments.begin());
+  run.planner = line.at("planner").get<std::string>();
+  run.seed = line.at("seed").get<std::uint64_t>();
+  run.status = statusNamed(line.at("status").get<std::string>(), where);
+  run.valid = line.at("valid").get<bool>();
+  run.time_s = line.at("time_s").get<double>();
+  run.stats.iterations = line.at("iterations").get<std::uint64_t>();
+  run.stats.tree_nodes = line.at("tree_nodes").get<std::size_t>();
+  run.failure = line.at("failure").get<std::string>();
+  return run;
+}
+
+}  // namespace
+
+std::string runLine(const Suite& suite, const RunOutcome& run) {
+  return runJson(suite, run).dump() + "\n";
+}
+
+std::filesystem::path runLogOf(const std::filesystem::path& json) {
+  return json.string() + ".runs.jsonl";
+}
+
+std::vector<RunOutcome> readRunLog(const Suite& suite, const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError({file.string()}, "cannot read the run log");
+  std::vector<RunOutcome> runs;
+  std::string text;
+  int number = 0;
+  while (std::getline(in, text)) {
+    ++number;
+    const SourceLocation where{file.string(), number, 0};
+    const bool last = in.peek() == std::char_traits<char>::eof();
+    try {
+      if (auto run = runOfLine(suite, text, where)) runs.push_back(std::move(*run));
+    } catch (const nlohmann::json::exception& e) {
+      if (last && in.eof()) break;  // a line the interruption cut short
+      throw InputError(where, std::string("not a run of the benchmark: ") + e.what());
+    }
+  }
+  return runs;
 }
 
 }  // namespace stratagem::experiments

@@ -90,15 +90,25 @@ std::string violationOf(const LoadedExperiment& loaded, const planning::Plan& pl
                      v.where.empty() ? "" : ", " + v.where, v.what.empty() ? "" : ": " + v.what);
 }
 
+/// The index of options.done's run of `job`, or nullopt.
+std::optional<std::size_t> doneRun(const BenchOptions& options, const Job& job) {
+  for (std::size_t k = 0; k < options.done.size(); ++k) {
+    const RunOutcome& run = options.done[k];
+    if (run.experiment == job.experiment && run.planner == job.planner && run.seed == job.seed)
+      return k;
+  }
+  return std::nullopt;
+}
+
 RunOutcome runOne(const LoadedExperiment& loaded, const Job& job, const BenchOptions& options) {
   planning::StrategyPlanOptions plan_options;
   plan_options.planner = job.planner;
   plan_options.parameters = options.parameters;
   plan_options.parameters.seed = job.seed;
   const Clock::time_point began = Clock::now();
-  const planning::Plan plan =
-      planning::planStrategy(loaded.robot, loaded.scene, loaded.expanded, loaded.start,
-                             plan_options, Termination::timeBudget(options.budget_s));
+  const planning::Plan plan = planning::planStrategy(
+      loaded.robot, loaded.scene, loaded.expanded, loaded.start, plan_options,
+      Termination::timeBudget(options.budget_s).withCancelFlag(options.cancel));
   RunOutcome outcome{job.experiment, job.planner,         job.seed,  plan.status, false,
                      plan.message,   secondsSince(began), plan.stats};
   if (plan.solved()) {
@@ -129,36 +139,55 @@ BenchResult runBench(const Suite& suite, const BenchOptions& options) {
   const std::vector<Job> jobs = jobsOf(suite, options);
   const Clock::time_point began = Clock::now();
   BenchResult result;
-  result.runs.resize(jobs.size());
+  std::vector<std::optional<RunOutcome>> runs(jobs.size());
+  std::vector<std::size_t> todo;
+  BenchProgress progress{0, static_cast<int>(jobs.size()), 0, 0};
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (const auto k = doneRun(options, jobs[j])) {
+      runs[j] = options.done[*k];
+      ++progress.done;
+      progress.successes += runs[j]->success() ? 1 : 0;
+    } else {
+      todo.push_back(j);
+    }
+  }
+  const auto cancelled = [&] { return options.cancel && options.cancel->load(); };
   std::atomic<std::size_t> next{0};
   std::mutex report_mutex;
-  BenchProgress progress{0, static_cast<int>(jobs.size()), 0, 0};
   std::exception_ptr error;
 
   const auto worker = [&] {
     std::map<std::size_t, std::unique_ptr<LoadedExperiment>> loaded;  // this thread's own copies
     try {
-      for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      for (std::size_t t = next++; t < todo.size() && !cancelled(); t = next++) {
+        const std::size_t j = todo[t];
         auto& mine = loaded[jobs[j].experiment];
         if (!mine) mine = loadExperiment(suite.experiments[jobs[j].experiment]);
-        result.runs[j] = runOne(*mine, jobs[j], options);
+        RunOutcome outcome = runOne(*mine, jobs[j], options);
+        if (cancelled()) break;  // stopped midway: abandoned
         const std::lock_guard<std::mutex> lock(report_mutex);
+        runs[j] = std::move(outcome);
+        if (options.finished) options.finished(*runs[j]);
         ++progress.done;
-        progress.successes += result.runs[j].success() ? 1 : 0;
+        progress.successes += runs[j]->success() ? 1 : 0;
         progress.elapsed_s = secondsSince(began);
         if (options.progress) options.progress(progress);
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(report_mutex);
       if (!error) error = std::current_exception();
-      next = jobs.size();  // the others stop after their current run
+      next = todo.size();  // the others stop after their current run
     }
   };
   std::vector<std::thread> threads;
-  const int count = std::min<int>(options.threads, static_cast<int>(jobs.size()));
+  const int count = std::min<int>(options.threads, static_cast<int>(todo.size()));
   for (int t = 0; t < count; ++t) threads.emplace_back(worker);
   for (std::thread& thread : threads) thread.join();
   if (error) std::rethrow_exception(error);
+  for (auto& run : runs) {
+    if (run) result.runs.push_back(std::move(*run));
+  }
+  result.interrupted = result.runs.size() < jobs.size();
 
   for (std::size_t e = 0; e < suite.experiments.size(); ++e) {
     for (const std::string& planner : suite.experiments[e].planners) {

@@ -170,8 +170,8 @@ robot::Scene afterGrasps(const robot::RobotModel& robot, robot::Scene scene,
 /// Iterations of the first attempt at a later segment (see planStrategy).
 constexpr std::uint64_t kFirstAttemptIterations = 500;
 
-/// The termination of one attempt: twice an equal share of the time that remains, and at most
-/// `iterations` iterations (0: no cap).
+/// The termination of one attempt: twice an equal share of the time that remains, at most
+/// `iterations` iterations (0: no cap), and the outer condition's cancel flag.
 Termination attemptTermination(const Termination& outer, int segments_left,
                                std::uint64_t iterations) {
   const double remaining = outer.budgetSeconds() - outer.elapsedSeconds();
@@ -180,6 +180,7 @@ Termination attemptTermination(const Termination& outer, int segments_left,
     attempt =
         Termination::timeBudget(std::max(0.0, std::min(remaining, 2 * remaining / segments_left)));
   }
+  attempt = attempt.withCancelFlag(outer.cancelFlag());
   return iterations > 0 ? attempt.withIterationCap(iterations) : attempt;
 }
 

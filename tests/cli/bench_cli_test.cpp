@@ -1,6 +1,11 @@
 // `stratagem bench` end to end: a small suite, the table, the JSON, and bad input.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_test.h"
@@ -33,6 +38,33 @@ TEST(BenchCliTest, PrintsTheTableAndWritesJson) {
   EXPECT_EQ(json.at("format"), "stratagem.bench/1");
   EXPECT_EQ(json.at("rows").at(0).at("successes"), 2);
   EXPECT_EQ(json.at("threads"), 2);
+}
+
+TEST(BenchCliTest, SigintStopsItAndResumeRunsWhatIsMissing) {
+  const TempDir dir;
+  const std::string suite = writeSuite(dir).string();
+  const std::string json_file = (dir.path() / "bench.json").string();
+  // SIGINT a moment after it starts
+  const std::string out = (dir.path() / "out").string();
+  const int status = std::system(("'" + std::string(STRATAGEM_EXE) + "' bench --suite '" + suite +
+                                  "' --runs 40 --threads 1 --json '" + json_file + "' >'" + out +
+                                  "' 2>/dev/null & pid=$!; sleep 1; kill -INT $pid; wait $pid")
+                                     .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << readFile(out);
+  EXPECT_NE(readFile(out).find("interrupted"), std::string::npos) << readFile(out);
+  EXPECT_NE(readFile(out).find("--resume " + json_file), std::string::npos) << readFile(out);
+  const auto partial = nlohmann::json::parse(readFile(json_file));  // a whole file
+  const int finished = partial.at("rows").at(0).at("runs").get<int>();
+  EXPECT_LT(finished, 40);
+  const RunResult resumed = runStratagem("bench --suite '" + suite +
+                                         "' --runs 40 --threads 2 --resume '" + json_file + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
+  EXPECT_NE(resumed.out.find("40/40 (100%)"), std::string::npos) << resumed.out;
+  const std::string log = readFile(json_file + ".runs.jsonl");
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 40);
+  EXPECT_EQ(runStratagem("bench --suite '" + suite + "' --json a.json --resume b.json").exit_code,
+            2);
 }
 
 TEST(BenchCliTest, BadInputExitsTwoWithAMessage) {

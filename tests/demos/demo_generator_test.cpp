@@ -49,7 +49,7 @@ validation::Trajectory asTrajectory(const Task& task, const HumanMotion& motion)
   validation::Trajectory trajectory;
   trajectory.joint_names = task.robot.jointNames();
   for (std::size_t k = 0; k < motion.times.size(); ++k)
-    trajectory.points.push_back({motion.times[k], motion.configurations[k]});
+    trajectory.points.push_back({motion.times[k], motion.configurations[k], {}});
   trajectory.node_times = motion.node_times;
   return trajectory;
 }

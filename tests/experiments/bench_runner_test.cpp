@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "stratagem/core/error.h"
+#include "stratagem/experiments/bench_report.h"
 #include "temp_dir.h"
 
 namespace stratagem::experiments {
@@ -143,6 +146,66 @@ TEST(BenchRunnerTest, RefusesOptionsOutOfRange) {
   options = {};
   options.budget_s = -1;
   EXPECT_THROW(runBench(suite, options), UsageError);
+}
+
+/// What a run's outcome says, its time and counters aside.
+std::string verdict(const RunOutcome& run) {
+  return std::to_string(run.experiment) + " " + run.planner + " " + std::to_string(run.seed) + " " +
+         std::string(planning::toString(run.status)) + (run.valid ? " valid" : " invalid");
+}
+
+TEST(BenchRunnerTest, AnInterruptedBenchmarkResumesToTheSameRuns) {
+  const test::TempDir dir;
+  const Suite suite = smallSuite(dir);
+  BenchOptions options;
+  options.runs = 3;
+  const BenchResult whole = runBench(suite, options);
+  ASSERT_FALSE(whole.interrupted);
+  // interrupted once 4 runs have finished: no run starts after it
+  std::atomic<bool> stop{false};
+  BenchOptions first = options;
+  std::vector<RunOutcome> logged;
+  first.cancel = &stop;
+  first.finished = [&](const RunOutcome& run) {
+    logged.push_back(run);
+    if (logged.size() == 4) stop = true;
+  };
+  const BenchResult cut = runBench(suite, first);
+  EXPECT_TRUE(cut.interrupted);
+  ASSERT_EQ(cut.runs.size(), 4u);
+  ASSERT_EQ(logged.size(), 4u);
+  // resumed from what was logged through the run log's text
+  std::string text;
+  for (const RunOutcome& run : logged) text += runLine(suite, run);
+  const auto log = dir.write("bench.json.runs.jsonl", text + "{\"experiment\": \"S\", \"pla");
+  BenchOptions second = options;
+  second.done = readRunLog(suite, log);
+  ASSERT_EQ(second.done.size(), 4u);  // the line the interruption cut short left out
+  int ran = 0;
+  second.finished = [&](const RunOutcome&) { ++ran; };
+  const BenchResult resumed = runBench(suite, second);
+  EXPECT_FALSE(resumed.interrupted);
+  EXPECT_EQ(ran, 5);
+  ASSERT_EQ(resumed.runs.size(), whole.runs.size());
+  for (std::size_t k = 0; k < whole.runs.size(); ++k) {
+    EXPECT_EQ(verdict(resumed.runs[k]), verdict(whole.runs[k]));
+  }
+  for (std::size_t r = 0; r < whole.rows.size(); ++r) {
+    EXPECT_EQ(resumed.rows[r].successes, whole.rows[r].successes);
+    EXPECT_EQ(resumed.rows[r].runs, whole.rows[r].runs);
+  }
+}
+
+TEST(BenchRunnerTest, ARunLogWithABrokenLineInsideIsAnInputError) {
+  const test::TempDir dir;
+  const Suite suite = smallSuite(dir);
+  const auto log = dir.write("bad.runs.jsonl", "not json\n{\"experiment\": \"S\"}\n");
+  try {
+    readRunLog(suite, log);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 1);
+  }
 }
 
 }  // namespace

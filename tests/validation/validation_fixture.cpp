@@ -60,7 +60,7 @@ ValidationFixture::ValidationFixture()
   second.duration = TimeUnion(0.0, 10.0);
   strategy_.arcs = {first, second};
   trajectory_.joint_names = robot_.jointNames();
-  for (int i = 0; i <= 4; ++i) trajectory_.points.push_back({static_cast<double>(i), start_});
+  for (int i = 0; i <= 4; ++i) trajectory_.points.push_back({static_cast<double>(i), start_, {}});
   trajectory_.node_times = {{"start", 0.0}, {"mid", 2.0}, {"end", 4.0}};
 }
 

@@ -102,7 +102,7 @@ TEST_F(ValidatorTest, NodeOutsideItsWindowIsInvalid) {
   trajectory_.node_times["mid"] = 4.0;
   trajectory_.node_times["end"] = 4.0;
   EXPECT_TRUE(validation::validate(strategy_, robot_, scene_, trajectory_).valid());
-  trajectory_.points.push_back({6.0, start_});
+  trajectory_.points.push_back({6.0, start_, {}});
   trajectory_.node_times["mid"] = 5.5;
   trajectory_.node_times["end"] = 6.0;
   const auto report = validation::validate(strategy_, robot_, scene_, trajectory_);

@@ -43,6 +43,8 @@ class Termination {
   double elapsedSeconds() const;
   /// The time budget in seconds (infinity when none).
   double budgetSeconds() const { return budget_s_; }
+  /// The cancel flag (nullptr when none), for the conditions of the parts of a long call.
+  const std::atomic<bool>* cancelFlag() const { return cancel_; }
 
  private:
   using Clock = std::chrono::steady_clock;

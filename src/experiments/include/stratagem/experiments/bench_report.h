@@ -2,7 +2,9 @@
 /// @file A benchmark's results as the table of the paper's Table II (ours beside the paper's)
 /// and as JSON (stratagem.bench/1, FORMATS.md).
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "stratagem/experiments/bench_runner.h"
 #include "stratagem/experiments/suite.h"
@@ -27,5 +29,17 @@ std::string formatTable(const Suite& suite, const BenchResult& result, TableStyl
 /// figures, and every run's outcome under "results".
 std::string benchJson(const Suite& suite, const BenchResult& result, const BenchOptions& options,
                       const std::string& machine);
+
+/// One finished run as one line of JSON (with its newline), as "results" lists it plus the
+/// planner's counters: what `bench --json FILE` appends to FILE's run log as each run ends.
+std::string runLine(const Suite& suite, const RunOutcome& run);
+
+/// The runs of a run log (lines of runLine) whose experiment is in `suite`; a last line cut
+/// short by an interruption is left out. Throws InputError at the file and line for any other
+/// line that is not such a run.
+std::vector<RunOutcome> readRunLog(const Suite& suite, const std::filesystem::path& file);
+
+/// The run log of a benchmark's JSON file: FILE.runs.jsonl beside it.
+std::filesystem::path runLogOf(const std::filesystem::path& json);
 
 }  // namespace stratagem::experiments

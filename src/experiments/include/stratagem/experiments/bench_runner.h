@@ -4,6 +4,7 @@
 /// one run per thread. A run's result depends on its experiment, planner and seed only (and on
 /// the time budget), never on the number of threads or on the other runs.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -75,6 +76,15 @@ struct BenchOptions {
   planning::PlannerParameters parameters;  ///< for every run; the seed is the run's
   /// Called after every finished run, from the thread that made it, one call at a time.
   std::function<void(const BenchProgress&)> progress;
+  /// Called with every run as it finishes (before `progress`), one call at a time: where a
+  /// caller saves it, so that an interrupted benchmark can be resumed.
+  std::function<void(const RunOutcome&)> finished;
+  /// Runs already made (a resumed benchmark): their experiment, planner and seed are not run
+  /// again, and they count as made. Runs of seeds or rows the options do not ask for are left out.
+  std::vector<RunOutcome> done;
+  /// When set, no run starts after it becomes true, and the running ones stop at once and are
+  /// abandoned (not counted, not passed to `finished`); must outlive the call.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// All runs and the table made of them.
@@ -82,11 +92,13 @@ struct BenchResult {
   std::vector<RunOutcome> runs;  ///< experiment by experiment, planner by planner, seed by seed
   std::vector<RowSummary> rows;  ///< one per experiment and planner, in suite order
   double wall_s = 0;             ///< wall time of the whole benchmark
+  bool interrupted = false;      ///< the cancel flag stopped it: some runs are missing
 };
 
-/// Runs every experiment of `suite` with each of its planners for seeds 1..options.runs.
-/// Throws UsageError for options out of range and InputError when an experiment's files do
-/// not load.
+/// Runs every experiment of `suite` with each of its planners for seeds 1..options.runs (the
+/// runs of options.done taken as made). Throws UsageError for options out of range and
+/// InputError when an experiment's files do not load. `runs` holds the runs made (all of them
+/// unless interrupted), in job order.
 BenchResult runBench(const Suite& suite, const BenchOptions& options);
 
 /// The row of `experiment` and `planner` made of `runs` (others in the list are ignored).
