@@ -46,9 +46,9 @@ ValidationFixture::ValidationFixture()
       start_(robot::startConfiguration(robot_, scene_)),
       cup_start_(cupPosition(robot_, scene_, start_)) {
   strategy_.name = "test";
-  strategy_.nodes = {{"start", {}, {}, {}, {}},
-                     {"mid", TimeUnion(0.0, 5.0), {cupUpright()}, {}, {}},
-                     {"end", {}, {}, {}, {}}};
+  strategy_.nodes = {{"start", {}, {}, {}, {}, {}, {}},
+                     {"mid", TimeUnion(0.0, 5.0), {cupUpright()}, {}, {}, {}, {}},
+                     {"end", {}, {}, {}, {}, {}, {}}};
   strategy::Arc first;
   first.from = "start";
   first.to = "mid";
