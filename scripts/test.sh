@@ -1,7 +1,45 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite (ctest).
+#   scripts/test.sh                    Release build in build/, every test
+#   scripts/test.sh --sanitize         AddressSanitizer + UndefinedBehaviorSanitizer build in
+#                                      build-asan/, every test (the run before each release)
+#   scripts/test.sh --sanitize-loaders the same sanitizers on the file loaders' and the temporal
+#                                      solver's tests only (what CI adds, to stay within time)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-scripts/build.sh
-ctest --test-dir build --output-on-failure -j "$(nproc)"
+
+sanitized() {  # $@: the test targets to build (all when none)
+  local flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTRATAGEM_BUILD_BENCH=OFF \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+  if (($# > 0)); then
+    cmake --build build-asan -j "$(nproc)" --target "$@"
+  else
+    cmake --build build-asan -j "$(nproc)"
+  fi
+}
+
+sanitizer_env=(ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+               UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
+
+case "${1:-}" in
+  --sanitize)
+    sanitized
+    env "${sanitizer_env[@]}" ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
+    ;;
+  --sanitize-loaders)
+    sanitized yaml_io_tests temporal_tests strategy_tests
+    for suite in yaml_io temporal strategy; do
+      env "${sanitizer_env[@]}" "build-asan/tests/$suite/${suite}_tests" --gtest_brief=1
+    done
+    ;;
+  "")
+    scripts/build.sh
+    ctest --test-dir build --output-on-failure -j "$(nproc)"
+    ;;
+  *)
+    echo "usage: scripts/test.sh [--sanitize | --sanitize-loaders]" >&2
+    exit 2
+    ;;
+esac

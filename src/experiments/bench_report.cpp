@@ -149,6 +149,7 @@ nlohmann::json runJson(const Suite& suite, const RunOutcome& run) {
           {"time_s", run.time_s},
           {"iterations", run.stats.iterations},
           {"tree_nodes", run.stats.tree_nodes},
+          {"path_digest", fmt::format("{:016x}", run.path_digest)},
           {"failure", run.failure}};
 }
 
@@ -216,6 +217,7 @@ std::optional<RunOutcome> runOfLine(const Suite& suite, const std::string& text,
   run.stats.iterations = line.at("iterations").get<std::uint64_t>();
   run.stats.tree_nodes = line.at("tree_nodes").get<std::size_t>();
   run.failure = line.at("failure").get<std::string>();
+  run.path_digest = std::stoull(line.at("path_digest").get<std::string>(), nullptr, 16);
   return run;
 }
 
@@ -241,8 +243,10 @@ std::vector<RunOutcome> readRunLog(const Suite& suite, const std::filesystem::pa
     const bool last = in.peek() == std::char_traits<char>::eof();
     try {
       if (auto run = runOfLine(suite, text, where)) runs.push_back(std::move(*run));
-    } catch (const nlohmann::json::exception& e) {
-      if (last && in.eof()) break;  // a line the interruption cut short
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {  // JSON, or a number that does not parse
+      if (last && in.eof()) break;       // a line the interruption cut short
       throw InputError(where, std::string("not a run of the benchmark: ") + e.what());
     }
   }

@@ -90,6 +90,23 @@ std::string violationOf(const LoadedExperiment& loaded, const planning::Plan& pl
                      v.where.empty() ? "" : ", " + v.where, v.what.empty() ? "" : ": " + v.what);
 }
 
+/// FNV-1a over the bytes of every configuration and every node's tick, in order.
+std::uint64_t pathDigest(const planning::Plan& plan) {
+  std::uint64_t hash = 1469598103934665603ull;
+  const auto mix = [&hash](const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 1099511628211ull;
+  };
+  for (const Eigen::VectorXd& q : plan.configurations) {
+    mix(q.data(), sizeof(double) * static_cast<std::size_t>(q.size()));
+  }
+  for (const auto& [id, tick] : plan.node_ticks) {
+    mix(id.data(), id.size());
+    mix(&tick, sizeof tick);
+  }
+  return hash;
+}
+
 /// The index of options.done's run of `job`, or nullopt.
 std::optional<std::size_t> doneRun(const BenchOptions& options, const Job& job) {
   for (std::size_t k = 0; k < options.done.size(); ++k) {
@@ -114,6 +131,7 @@ RunOutcome runOne(const LoadedExperiment& loaded, const Job& job, const BenchOpt
   if (plan.solved()) {
     outcome.failure = violationOf(loaded, plan, job);
     outcome.valid = outcome.failure.empty();
+    outcome.path_digest = pathDigest(plan);
   } else if (outcome.failure.empty()) {
     outcome.failure = planning::toString(plan.status);
   }

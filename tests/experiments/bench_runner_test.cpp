@@ -82,6 +82,12 @@ TEST(BenchRunnerTest, ThreadsDoNotChangeAnyRunsResult) {
     EXPECT_EQ(a.stats.iterations, b.stats.iterations) << i;
     EXPECT_EQ(a.stats.tree_nodes, b.stats.tree_nodes) << i;
     EXPECT_EQ(a.stats.projections, b.stats.projections) << i;
+    EXPECT_EQ(a.path_digest, b.path_digest) << i;  // the same path, bit for bit
+    EXPECT_EQ(a.status == planning::PlanStatus::kSolved, a.path_digest != 0) << i;
+  }
+  const BenchResult again = runBench(suite, options);  // and again, two threads
+  for (std::size_t i = 0; i < one.runs.size(); ++i) {
+    EXPECT_EQ(again.runs[i].path_digest, one.runs[i].path_digest) << i;
   }
 }
 
@@ -151,7 +157,8 @@ TEST(BenchRunnerTest, RefusesOptionsOutOfRange) {
 /// What a run's outcome says, its time and counters aside.
 std::string verdict(const RunOutcome& run) {
   return std::to_string(run.experiment) + " " + run.planner + " " + std::to_string(run.seed) + " " +
-         std::string(planning::toString(run.status)) + (run.valid ? " valid" : " invalid");
+         std::string(planning::toString(run.status)) + (run.valid ? " valid " : " invalid ") +
+         std::to_string(run.path_digest);
 }
 
 TEST(BenchRunnerTest, AnInterruptedBenchmarkResumesToTheSameRuns) {

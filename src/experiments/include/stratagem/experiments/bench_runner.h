@@ -28,6 +28,9 @@ struct RunOutcome {
   std::string failure;        ///< why it is not a success: status message or violation
   double time_s = 0;          ///< wall time of planning the strategy, seconds
   planning::PlanStats stats;  ///< what the planner did
+  /// A digest of the solved path (every configuration's bits and every node tick; 0 when not
+  /// solved): equal digests, the same plan.
+  std::uint64_t path_digest = 0;
   /// A success: solved and valid.
   bool success() const { return status == planning::PlanStatus::kSolved && valid; }
 };
