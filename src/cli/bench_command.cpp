@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <optional>
 
 #include <algorithm>
@@ -81,31 +79,6 @@ experiments::BenchOptions runnerOptions(const BenchCommandOptions& options) {
   return runner;
 }
 
-/// Set by SIGINT and SIGTERM while a benchmark runs.
-std::atomic<bool> interrupted{false};
-
-extern "C" void onInterrupt(int) { interrupted = true; }
-
-/// SIGINT and SIGTERM set `interrupted` while this lives (the previous handlers come back).
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    interrupted = false;
-    previous_int_ = std::signal(SIGINT, onInterrupt);
-    previous_term_ = std::signal(SIGTERM, onInterrupt);
-  }
-  ~InterruptGuard() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  void (*previous_int_)(int);
-  void (*previous_term_)(int);
-};
-
 /// Appends lines to a run log, each in one write (O_APPEND), so a kill cuts at most the last.
 class RunLog {
  public:
@@ -146,7 +119,7 @@ int runBench(const BenchCommandOptions& options) {
     };
   }
   const InterruptGuard guard;
-  runner.cancel = &interrupted;
+  runner.cancel = guard.flag();
   std::size_t rows = 0;
   for (const auto& e : suite.experiments) rows += e.planners.size();
   std::cerr << fmt::format(

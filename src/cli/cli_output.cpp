@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -92,5 +93,26 @@ double ticksToSeconds(Tick ticks, double tick_s) {
   }
   return static_cast<double>(ticks) * tick_s;
 }
+
+namespace {
+
+std::atomic<bool> interrupt_flag{false};
+
+extern "C" void onInterrupt(int) { interrupt_flag = true; }
+
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+  interrupt_flag = false;
+  previous_int_ = std::signal(SIGINT, onInterrupt);
+  previous_term_ = std::signal(SIGTERM, onInterrupt);
+}
+
+InterruptGuard::~InterruptGuard() {
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
+}
+
+const std::atomic<bool>* InterruptGuard::flag() const { return &interrupt_flag; }
 
 }  // namespace stratagem::cli

@@ -1,6 +1,7 @@
 #pragma once
 /// @file Output helpers shared by the subcommands: error reporting and time formatting.
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -13,6 +14,25 @@
 #include "stratagem/strategy/strategy_graph.h"
 
 namespace stratagem::cli {
+
+/// While it lives, SIGINT and SIGTERM set a flag instead of ending the process, so that a long
+/// command (bench, demo-gen) stops starting work, abandons what runs and keeps what finished;
+/// the previous handlers come back when it dies. One at a time.
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  /// The flag: true once a signal came.
+  const std::atomic<bool>* flag() const;
+  /// Whether a signal came.
+  bool interrupted() const { return flag()->load(); }
+
+ private:
+  void (*previous_int_)(int);
+  void (*previous_term_)(int);
+};
 
 /// Runs a subcommand, turning bad input (InputError, files that cannot be read) into a
 /// message on stderr and exit code 2, and anything unexpected into exit code 3.

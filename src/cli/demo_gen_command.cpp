@@ -24,7 +24,25 @@ struct DemoGenCommandOptions {
   std::filesystem::path output;
   std::optional<std::string> name;
   demos::DemoGenOptions generator;
+  bool resume = false;  ///< keep the demonstrations whose files are there, make the others
 };
+
+/// What demo-gen made, for its summary line.
+struct Made {
+  int written = 0;            ///< demonstrations made and written now
+  int kept = 0;               ///< found from an earlier run (--resume)
+  int missing = 0;            ///< could not be planned
+  double seconds = 0;         ///< of motion, over the written ones
+  std::size_t samples = 0;    ///< over the written ones
+  std::size_t keyframes = 0;  ///< of the last written one
+};
+
+/// Whether both files of demonstration `stem` are in `folder` (written whole: renamed into
+/// place).
+bool bothFilesThere(const std::filesystem::path& folder, const std::string& stem) {
+  return std::filesystem::is_regular_file(folder / (stem + ".csv")) &&
+         std::filesystem::is_regular_file(folder / (stem + ".yaml"));
+}
 
 /// The one-line progress display on a terminal (stderr); a line per demonstration otherwise.
 void showProgress(const demos::DemoProgress& p) {
@@ -50,31 +68,58 @@ int runDemoGen(DemoGenCommandOptions options) {
   std::filesystem::create_directories(options.output, error);
   if (error) throw InputError({options.output.string()}, "cannot create the output folder");
 
+  const InterruptGuard guard;
+  options.generator.cancel = guard.flag();
   const auto began = std::chrono::steady_clock::now();
-  const std::vector<learning::Demonstration> made = demos::generateDemonstrations(
-      files.robot, files.scene, files.expanded, options.generator, showProgress);
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - began;
-  clearProgressLine();
-  double seconds = 0;
-  std::size_t samples = 0;
-  for (const auto& demo : made) {
-    learning::writeDemonstration(options.output, demo);
-    seconds += demo.times.back();
-    samples += demo.times.size();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  };
+  const demos::DemoGenOptions& g = options.generator;
+  Made made;
+  for (int index = 0; index < g.count && !guard.interrupted(); ++index) {
+    if (options.resume && bothFilesThere(options.output, demos::demoName(g.name, index, g.count))) {
+      ++made.kept;
+      continue;
+    }
+    const auto demo = demos::generateDemonstration(files.robot, files.scene, files.expanded, g,
+                                                   index, [&](demos::DemoProgress p) {
+                                                     p.elapsed_s = elapsed();
+                                                     showProgress(p);
+                                                   });
+    if (guard.interrupted()) break;  // abandoned midway
+    if (!demo) {
+      ++made.missing;
+      continue;
+    }
+    learning::writeDemonstration(options.output, demo->demo);
+    ++made.written;
+    made.seconds += demo->demo.times.back();
+    made.samples += demo->demo.times.size();
+    made.keyframes = demo->demo.keyframes->size();
   }
-  const int missing = options.generator.count - static_cast<int>(made.size());
-  if (made.empty()) {
+  clearProgressLine();
+  const std::string kept =
+      made.kept > 0 ? fmt::format(" ({} kept from an earlier run)", made.kept) : "";
+  if (guard.interrupted()) {
+    std::cout << fmt::format(
+        "interrupted: {} demonstration(s) written{}; the others are made with --resume\n",
+        made.written, kept);
+    return kExitInterrupted;
+  }
+  if (made.written + made.kept == 0) {
     std::cout << fmt::format("no demonstration of {} could be planned ({} attempts each)\n",
-                             files.loaded.name, options.generator.attempts);
+                             files.loaded.name, g.attempts);
     return kExitNegative;
   }
+  const std::string average =
+      made.written > 0
+          ? fmt::format(": {:.1f} s of motion on average, {} samples, {} keyframes each",
+                        made.seconds / made.written, made.samples, made.keyframes)
+          : "";
   std::cout << fmt::format(
-      "{} demonstration(s) of {} in {:.1f} s -> {}/{}_*.csv (+ .yaml): {:.1f} s of motion on "
-      "average, {} samples, {} keyframes each{}\n",
-      made.size(), files.loaded.name, elapsed.count(), options.output.string(),
-      options.generator.name, seconds / static_cast<double>(made.size()), samples,
-      made.front().keyframes->size(),
-      missing > 0 ? fmt::format("; {} could not be planned", missing) : "");
+      "{} demonstration(s) of {} in {:.1f} s -> {}/{}_*.csv (+ .yaml){}{}{}\n", made.written,
+      files.loaded.name, elapsed(), options.output.string(), g.name, average, kept,
+      made.missing > 0 ? fmt::format("; {} could not be planned", made.missing) : "");
   return kExitOk;
 }
 
@@ -124,8 +169,11 @@ RegisteredCommand addDemoGen(CLI::App& app) {
       "Recorded with noise: world poses of the TCPs H<n> and of every scene object, hand joints\n"
       "G<n>, sensor forces F<n> (noise only: no contact model). Writes DIR/NAME_01.csv + .yaml\n"
       "... (FORMATS.md: scene inline, true `keyframes`: the node times). Same seed, same files\n"
-      "(when every plan is found well within --budget). Exit 0 when some demonstration was\n"
-      "made, 1 when none could be planned, 2 on bad input.\n\n"
+      "(when every plan is found well within --budget). Each demonstration is written as it\n"
+      "is made; Ctrl-C (SIGINT) or SIGTERM abandons the one being made and keeps those\n"
+      "written, and --resume then makes only the missing ones (the same files as one\n"
+      "uninterrupted run). Exit 0 when some demonstration was made, 1 when none could be\n"
+      "planned, 2 on bad input, 130 when interrupted.\n\n"
       "Examples:\n"
       "  stratagem demo-gen data/strategies/pour_in.yaml --scene data/scenes/kitchen_demo.yaml "
       "--n 10 --seed 1 -o demos/\n"
@@ -179,6 +227,8 @@ RegisteredCommand addDemoGen(CLI::App& app) {
                   "clear of, [0, 0.5)")
       ->capture_default_str();
   addPlannerParameters(cmd, g.parameters);
+  cmd->add_flag("--resume", options->resume,
+                "Keep the demonstrations already in the folder, make the missing ones");
   cmd->add_option("--package-path", options->package_paths,
                   "Folder where package://NAME/... resolves as FOLDER/NAME/... (repeatable)");
   return {cmd, [options] { return runDemoGen(*options); }};

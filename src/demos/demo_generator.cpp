@@ -22,11 +22,6 @@ std::uint64_t splitMix64(std::uint64_t x) {
 }
 
 /// NAME_01 ... with as many digits as the count needs (at least two).
-std::string demoName(const std::string& name, int index, int count) {
-  const int digits = std::max(2, static_cast<int>(std::to_string(count).size()));
-  return fmt::format("{}_{:0{}}", name, index + 1, digits);
-}
-
 /// The solved plan for one attempt, shortened when asked; nullopt when it did not plan.
 std::optional<planning::Plan> planAttempt(const robot::RobotModel& robot, const robot::Scene& scene,
                                           const strategy::StrategyGraph& expanded,
@@ -37,8 +32,9 @@ std::optional<planning::Plan> planAttempt(const robot::RobotModel& robot, const 
   plan_options.planner = options.planner;
   plan_options.parameters = options.parameters;
   plan_options.parameters.seed = seed;
-  planning::Plan plan = planning::planStrategy(robot, scene, expanded, start, plan_options,
-                                               Termination::timeBudget(options.budget_s));
+  planning::Plan plan = planning::planStrategy(
+      robot, scene, expanded, start, plan_options,
+      Termination::timeBudget(options.budget_s).withCancelFlag(options.cancel));
   if (!plan.solved() || plan.configurations.size() < 2) return std::nullopt;
   if (options.shortcut_attempts > 0) {
     planning::ShortcutOptions shortcut;
@@ -80,6 +76,11 @@ std::optional<SeededPlan> shortestPlan(const robot::RobotModel& robot, const rob
 }
 
 }  // namespace
+
+std::string demoName(const std::string& name, int index, int count) {
+  const int digits = std::max(2, static_cast<int>(std::to_string(count).size()));
+  return fmt::format("{}_{:0{}}", name, index + 1, digits);
+}
 
 void checkDemoGenOptions(const DemoGenOptions& options) {
   if (options.count < 1) throw UsageError("demo-gen: the count must be at least 1");
@@ -129,12 +130,13 @@ std::optional<GeneratedDemonstration> generateDemonstration(const robot::RobotMo
     const std::uint64_t planner_seed = rng.next();
     robot::Scene placed = variedScene(scene, expanded, variation, rng, &robot);
     const auto best = shortestPlan(robot, placed, narrowed, options, planner_seed, rng);
+    if (options.cancel && options.cancel->load()) return std::nullopt;
     if (!best) continue;
     GeneratedDemonstration made;
     made.motion = humanLikeMotion(robot, narrowed, best->plan, options.timing, rng);
-    made.demo = recordDemonstration(robot, placed, made.motion, options.noise,
-                                    demoName(options.name, index, options.count), rng,
-                                    best->plan.worlds);
+    made.demo =
+        recordDemonstration(robot, placed, made.motion, options.noise,
+                            demoName(options.name, index, options.count), rng, best->plan.worlds);
     made.scene = std::move(placed);
     made.planner_seed = best->seed;
     made.attempts = attempt + 1;

@@ -1,6 +1,9 @@
 // `stratagem demo-gen` end to end: files written and readable as demonstrations, keyframes,
 // same seed same bytes, exit codes.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
 
 #include "cli_test.h"
 #include "stratagem/learning/demonstration.h"
@@ -35,6 +38,49 @@ TEST(DemoGenCliTest, WritesDemonstrationsWithKeyframesSameSeedSameBytes) {
   }
   EXPECT_NE(readFile(dir.path() / "a" / "sequential_01.csv"),
             readFile(dir.path() / "a" / "sequential_02.csv"));
+}
+
+TEST(DemoGenCliTest, ResumeMakesOnlyTheMissingOnesAndTheSameFiles) {
+  const TempDir dir;
+  ASSERT_EQ(runStratagem(demoGen(kSequential, dir.path() / "whole", "--n 3 --seed 4")).exit_code,
+            0);
+  // a run that stopped after its first demonstration: the other two missing
+  ASSERT_EQ(runStratagem(demoGen(kSequential, dir.path() / "cut", "--n 3 --seed 4")).exit_code, 0);
+  for (const char* stem : {"sequential_02", "sequential_03"}) {
+    std::filesystem::remove(dir.path() / "cut" / (std::string(stem) + ".csv"));
+  }
+  std::filesystem::remove(dir.path() / "cut" / "sequential_03.yaml");  // 02's yaml alone: remade
+  const RunResult resumed =
+      runStratagem(demoGen(kSequential, dir.path() / "cut", "--n 3 --seed 4 --resume"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
+  EXPECT_NE(resumed.out.find("2 demonstration(s)"), std::string::npos) << resumed.out;
+  EXPECT_NE(resumed.out.find("1 kept from an earlier run"), std::string::npos) << resumed.out;
+  for (const char* stem : {"sequential_01", "sequential_02", "sequential_03"}) {
+    for (const char* ext : {".csv", ".yaml"}) {
+      const std::string file = std::string(stem) + ext;
+      EXPECT_EQ(readFile(dir.path() / "whole" / file), readFile(dir.path() / "cut" / file)) << file;
+    }
+  }
+}
+
+TEST(DemoGenCliTest, SigintKeepsTheWholeDemonstrationsWritten) {
+  const TempDir dir;
+  const auto out = dir.path() / "d";
+  const std::string log = (dir.path() / "out").string();
+  const int status = std::system(("'" + std::string(STRATAGEM_EXE) + "' " +
+                                  demoGen(kSequential, out, "--n 40 --seed 4") + " >'" + log +
+                                  "' 2>/dev/null & pid=$!; sleep 2; kill -INT $pid; wait $pid")
+                                     .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << readFile(log);
+  EXPECT_NE(readFile(log).find("interrupted"), std::string::npos) << readFile(log);
+  int whole = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    if (entry.path().extension() != ".csv") continue;
+    EXPECT_NO_THROW(learning::loadDemonstration(entry.path())) << entry.path();
+    ++whole;
+  }
+  EXPECT_LT(whole, 40);
 }
 
 TEST(DemoGenCliTest, NamesTheFilesAsAsked) {

@@ -5,6 +5,7 @@
 /// shortened, re-timed like a person's motion (human_timing.h) and recorded with sensor noise
 /// (recording.h), its true keyframes the re-timed node times.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -56,7 +57,14 @@ struct DemoGenOptions {
   /// upright, clear of the allowed angle, and likewise for radii (region_margin.h). In [0, 0.5); 0
   /// plans the strategy itself.
   double region_margin = 0.15;
+  /// When set and true, planning stops at once and the demonstration being made is abandoned
+  /// (generateDemonstration returns nullopt); must outlive the call.
+  const std::atomic<bool>* cancel = nullptr;
 };
+
+/// The file stem of demonstration `index` (0-based) of `count` named `name`: NAME_01, two
+/// digits or as many as the count needs.
+std::string demoName(const std::string& name, int index, int count);
 
 /// Throws UsageError naming the option when one is out of range (the planner's parameters and
 /// name included).
