@@ -3,6 +3,12 @@ include(GoogleTest)
 
 # The heap-allocation counter of the allocation-free tests: add it to a test's SOURCES.
 set(STRATAGEM_ALLOCATION_COUNTER ${CMAKE_CURRENT_SOURCE_DIR}/support/allocation_counter.cpp)
+# AddressSanitizer owns malloc (the fuzz build, scripts/test.sh --sanitize): count through its
+# allocation hook instead.
+if(STRATAGEM_FUZZ OR CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  set(STRATAGEM_ALLOCATION_COUNTER
+      ${CMAKE_CURRENT_SOURCE_DIR}/support/allocation_counter_sanitizer.cpp)
+endif()
 # Scratch directories for tests that write files: add it to a test's SOURCES.
 set(STRATAGEM_TEMP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support/temp_dir.cpp)
 
