@@ -19,6 +19,7 @@ packages=(
   liborocos-kdl-dev                         # robot: the kinematics oracle of the tests
   dart-doc                                  # third-party test robots (Barrett WAM, KUKA KR5)
   graphviz                                  # `stratagem dot -o FILE.svg`
+  clang libclang-rt-14-dev                  # scripts/fuzz.sh: clang with libFuzzer, ASan and UBSan runtimes
 )
 
 missing=()

@@ -7,6 +7,7 @@
 
 #include "cli_output.h"
 #include "commands.h"
+#include "option_checks.h"
 #include "stratagem/core/error.h"
 #include "stratagem/planning/shortcut.h"
 #include "stratagem/planning/strategy_planner.h"
@@ -53,6 +54,12 @@ void checkOptions(const PlanOptions& options) {
                      "--planner", options.planner);
   }
   checkAsInput([&] { planning::checkParameters(options.parameters); }, "planner parameters");
+  if (!(options.budget_s > 0 && options.budget_s <= kMaxBudgetSeconds)) {
+    throw InputError({},
+                     "expected a number of seconds greater than 0 and at most 1000000 (about 11 "
+                     "days)",
+                     "--budget", fmt::format("{}", options.budget_s));
+  }
 }
 
 }  // namespace
@@ -82,10 +89,9 @@ int runPlan(const PlanOptions& options) {
   if (options.shortcut) {
     Rng rng(options.parameters.seed);
     const Termination termination = Termination::timeBudget(options.budget_s);
-    final_plan = plan.worlds.empty()
-                     ? planning::shortcut(whole, plan, rng, {}, termination)
-                     : planning::shortcutInWorlds(robot, plan, options.parameters, rng, {},
-                                                  termination);
+    final_plan = plan.worlds.empty() ? planning::shortcut(whole, plan, rng, {}, termination)
+                                     : planning::shortcutInWorlds(robot, plan, options.parameters,
+                                                                  rng, {}, termination);
   }
   planning::TimeOptions time_options;
   time_options.acceleration_limits = {options.acceleration};

@@ -82,13 +82,14 @@ std::map<std::string, std::vector<double>> descriptorLevels(const Demonstration&
     if (!series.empty()) levels[name] = std::move(series);
   };
   for (const auto& [entity, poses] : demo.poses) {
-    keep(entity + ".path", cumulativeShare(n, options.still_path_metres / 10,
-                                           options.still_path_metres, [&](auto a, auto b) {
-                                             return (poses[b].position - poses[a].position).norm();
-                                           }));
+    keep(entity + ".path",
+         cumulativeShare(n, options.still_path_metres / 10, options.still_path_metres,
+                         [&poses = poses](auto a, auto b) {
+                           return (poses[b].position - poses[a].position).norm();
+                         }));
     keep(entity + ".rotation",
          cumulativeShare(n, options.still_rotation_radians / 10, options.still_rotation_radians,
-                         [&](auto a, auto b) {
+                         [&poses = poses](auto a, auto b) {
                            return poses[a].orientation.angularDistance(poses[b].orientation);
                          }));
   }

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "stratagem/learning/demonstration.h"
+#include "stratagem/yaml_io/yaml_reader.h"
 
 namespace stratagem::learning::detail {
 
@@ -37,25 +38,46 @@ std::vector<Cell> splitCells(std::string_view line) {
   }
 }
 
-/// The lines of the text without their line ends; a final newline ends the last line.
-std::vector<std::string> splitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(std::move(line));
+/// The lines of the text (views into it) without their line ends; a final newline ends the
+/// last line; a UTF-8 byte-order mark is skipped.
+std::vector<std::string_view> splitLines(std::string_view text) {
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  std::vector<std::string_view> lines;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    if (line.ends_with('\r')) line.remove_suffix(1);
+    lines.push_back(line);
+    if (end == std::string_view::npos) break;
+    text.remove_prefix(end + 1);
   }
   return lines;
 }
 
-std::string readText(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in || std::filesystem::is_directory(file)) {
+[[noreturn]] void refuseSize(const std::filesystem::path& file, std::uintmax_t max_bytes) {
+  throw InputError({file.string()}, "demonstration CSV too large: at most " +
+                                        std::to_string(max_bytes) + " bytes (" +
+                                        std::to_string(max_bytes >> 20) + " MiB) are read");
+}
+
+/// The file's text; refused beyond max_bytes before it is read when the file has a size, and
+/// as soon as the bytes read pass it otherwise (a pipe, /dev/zero), so memory stays bounded.
+std::string readText(const std::filesystem::path& file, std::uintmax_t max_bytes) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in || yaml_io::isDirectory(file)) {
     throw InputError({file.string()}, "cannot read demonstration CSV");
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::error_code error;
+  if (const auto bytes = std::filesystem::file_size(file, error); !error && bytes > max_bytes) {
+    refuseSize(file, max_bytes);
+  }
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes) refuseSize(file, max_bytes);
+  }
+  return text;
 }
 
 /// The number in a cell, nullopt when it is empty.
@@ -102,13 +124,14 @@ double readTime(const Cell& cell, int row, const CsvTable& table) {
   return *t;
 }
 
-void readRow(const std::string& line, int row, CsvTable& table) {
+void readRow(std::string_view line, int row, CsvTable& table) {
   const std::vector<Cell> cells = splitCells(line);
   if (cells.size() != table.channels.size() + 1) {
-    throw InputError({table.file, row},
-                     "ragged row: the header has " + std::to_string(table.channels.size() + 1) +
-                         " cells, this row " + std::to_string(cells.size()),
-                     "", line.size() <= 80 ? line : line.substr(0, 77) + "...");
+    throw InputError(
+        {table.file, row},
+        "ragged row: the header has " + std::to_string(table.channels.size() + 1) +
+            " cells, this row " + std::to_string(cells.size()),
+        "", line.size() <= 80 ? std::string(line) : std::string(line.substr(0, 77)) + "...");
   }
   table.times.push_back(readTime(cells[0], row, table));
   table.rows.push_back(row);
@@ -120,8 +143,9 @@ void readRow(const std::string& line, int row, CsvTable& table) {
 
 }  // namespace
 
-CsvTable readCsvTable(const std::filesystem::path& file) {
-  const std::vector<std::string> lines = splitLines(readText(file));
+CsvTable readCsvTable(const std::filesystem::path& file, std::uintmax_t max_bytes) {
+  const std::string text = readText(file, max_bytes);
+  const std::vector<std::string_view> lines = splitLines(text);
   CsvTable table;
   table.file = file.string();
   if (lines.empty()) throw InputError({table.file}, "empty demonstration CSV");

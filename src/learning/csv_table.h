@@ -2,12 +2,14 @@
 /// @file Internal: the demonstration CSV as a table of cells (no meaning given to channels yet).
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "stratagem/core/error.h"
+#include "stratagem/learning/demonstration.h"
 
 namespace stratagem::learning::detail {
 
@@ -30,7 +32,8 @@ struct CsvTable {
 /// Reads the CSV. Throws InputError for an unreadable file, a header that does not start with
 /// `t` or has no channel, an empty or duplicate header cell, a row whose cell count differs
 /// from the header's (ragged), a cell that is not a finite number, an empty `t`, a time that
-/// does not increase, and fewer than kMinSamples rows.
-CsvTable readCsvTable(const std::filesystem::path& file);
+/// does not increase, fewer than kMinSamples rows, and a file larger than `max_bytes` (refused
+/// before reading when the file has a size, as soon as the bytes read pass it otherwise).
+CsvTable readCsvTable(const std::filesystem::path& file, std::uintmax_t max_bytes = kMaxCsvBytes);
 
 }  // namespace stratagem::learning::detail

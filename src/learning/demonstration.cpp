@@ -6,6 +6,7 @@
 #include "channel_layout.h"
 #include "csv_table.h"
 #include "gap_filling.h"
+#include "stratagem/core/pose.h"
 #include "stratagem/yaml_io/yaml_reader.h"
 #include "stratagem/yaml_io/yaml_writer.h"
 
@@ -42,7 +43,7 @@ void readSceneField(const Field& field, Metadata& meta) {
   }
   if (!field.value.IsScalar()) field.fail("expected a scene file path or an inline scene");
   meta.scene_file = yaml_io::readPath(field);
-  if (!fs::is_regular_file(meta.scene_file)) field.fail("scene file not found");
+  if (!yaml_io::isRegularFile(meta.scene_file)) field.fail("scene file not found");
   meta.scene = robot::loadScene(meta.scene_file);
 }
 
@@ -164,8 +165,24 @@ Eigen::VectorXd rowOf(const std::vector<std::vector<double>>& columns, std::size
   return row;
 }
 
+/// Throws InputError at the first recorded position of `pose` beyond the workspace bound.
+void requireBoundedPositions(const CsvTable& table, const detail::PoseColumns& pose) {
+  for (const std::size_t c : pose.position) {
+    for (std::size_t r = 0; r < table.times.size(); ++r) {
+      const std::optional<double>& v = table.values[c][r];
+      if (v && !(std::abs(*v) <= kWorkspaceBoundMetres)) {
+        throw InputError(table.atRow(r),
+                         "position beyond the workspace bound (at most 1000 m from the origin "
+                         "per axis)",
+                         table.channels[c], yaml_io::numberText(*v));
+      }
+    }
+  }
+}
+
 std::vector<PoseSample> poseSeries(const CsvTable& table, const detail::PoseColumns& pose,
                                    std::vector<FilledGap>& gaps) {
+  requireBoundedPositions(table, pose);
   const auto& p = pose.position;
   const auto positions = filledColumns(table, {p.begin(), p.end()}, gaps);
   const auto orientations = detail::fillQuaternions(table, pose.quaternion, pose.entity, gaps);
@@ -204,10 +221,10 @@ Demonstration seriesOf(const CsvTable& table, const ChannelLayout& layout) {
 
 }  // namespace
 
-Demonstration loadDemonstration(const std::filesystem::path& csv) {
-  const CsvTable table = detail::readCsvTable(csv);
+Demonstration loadDemonstration(const std::filesystem::path& csv, std::uintmax_t max_csv_bytes) {
+  const CsvTable table = detail::readCsvTable(csv, max_csv_bytes);
   const fs::path yaml = fs::path(csv).replace_extension(".yaml");
-  if (!fs::is_regular_file(yaml)) {
+  if (!yaml_io::isRegularFile(yaml)) {
     throw InputError({csv.string()}, "no demonstration YAML beside the CSV (same stem)", "",
                      yaml.string());
   }

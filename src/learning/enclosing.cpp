@@ -73,6 +73,11 @@ EnclosingBall<D> welzl(std::span<const Point<D>> points, std::size_t end, Suppor
 template <int D>
 EnclosingBall<D> enclose(std::span<Point<D>> points, Rng& rng) {
   if (points.empty()) throw UsageError("enclosing ball: no points");
+  // A NaN point is inside no ball: Welzl's recursion would then try every support set
+  // (exponential time, the hang of `learn` on a feature at 1e308 m).
+  for (const Point<D>& p : points) {
+    if (!p.allFinite()) throw UsageError("enclosing ball: a point is not finite");
+  }
   for (std::size_t i = points.size(); i > 1; --i) std::swap(points[i - 1], points[rng.index(i)]);
   Support<D> support;
   EnclosingBall<D> ball = welzl<D>(points, points.size(), support);

@@ -166,7 +166,8 @@ const Json& member(const Json& object, const std::string& name, const std::strin
 double number(const Json& object, const std::string& name, const std::string& path,
               const std::string& file) {
   const Json& value = member(object, name, path, file);
-  if (!value.is_number()) fail(file, "expected a number", path + name, value.dump());
+  if (!value.is_number() || !std::isfinite(value.get<double>()))
+    fail(file, "expected a finite number", path + name, value.dump());
   return value.get<double>();
 }
 
@@ -177,8 +178,8 @@ Eigen::VectorXd numbers(const Json& root, const std::string& name, std::size_t s
     fail(file, "expected an array of " + std::to_string(size) + " numbers", name);
   Eigen::VectorXd result(static_cast<Eigen::Index>(size));
   for (std::size_t i = 0; i < size; ++i) {
-    if (!array[i].is_number())
-      fail(file, "expected a number", name + "[" + std::to_string(i) + "]", array[i].dump());
+    if (!array[i].is_number() || !std::isfinite(array[i].get<double>()))
+      fail(file, "expected a finite number", name + "[" + std::to_string(i) + "]", array[i].dump());
     result[static_cast<Eigen::Index>(i)] = array[i].get<double>();
   }
   return result;
@@ -199,9 +200,11 @@ KeyframeFeatureOptions readFeatureOptions(const Json& root, const std::string& f
   o.still_joint_speed = number(f, "still_joint_speed", "features.", file);
   o.still_force_rate = number(f, "still_force_rate", "features.", file);
   const Json& context = member(f, "context", "features.", file);
-  if (!context.is_number_integer() || context.get<int>() < 0)
-    fail(file, "expected an integer >= 0", "features.context", context.dump());
-  o.context = context.get<int>();
+  if (!context.is_number_integer() || context.get<long long>() < 0 ||
+      context.get<long long>() > kMaxSegmenterContext)
+    fail(file, "expected an integer in [0, " + std::to_string(kMaxSegmenterContext) + "]",
+         "features.context", context.dump());
+  o.context = static_cast<int>(context.get<long long>());
   o.context_step_seconds = number(f, "context_step_seconds", "features.", file);
   if (!(o.half_window_seconds > 0) || !(o.context_step_seconds > 0))
     fail(file, "half_window_seconds and context_step_seconds must be > 0", "features");
@@ -376,12 +379,19 @@ void saveSegmenter(const SegmenterModel& model, const std::filesystem::path& fil
 SegmenterModel loadSegmenter(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) fail(file.string(), "cannot read the file", "");
+  std::error_code error;
+  if (const auto bytes = std::filesystem::file_size(file, error);
+      !error && bytes > kMaxSegmenterBytes)
+    fail(file.string(),
+         "file too large: " + std::to_string(bytes) + " bytes, at most " +
+             std::to_string(kMaxSegmenterBytes) + " (16 MiB) are read",
+         "");
   std::ostringstream text;
   text << in.rdbuf();
   Json root;
   try {
     root = Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number overflow
     fail(file.string(), std::string("invalid JSON: ") + e.what(), "");
   }
   return readModel(root, file.string());

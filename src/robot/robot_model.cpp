@@ -102,6 +102,7 @@ Eigen::VectorXd RobotModel::configurationFromGroups(const std::vector<GroupValue
       const Joint& joint = joints_[active_joints_[index]];
       const bool angular = joint.type != JointType::kPrismatic;
       const double value = angular ? degToRad(group.values[i]) : group.values[i];
+      if (!std::isfinite(value)) fail("joint '" + joint.name + "' value must be finite");
       if (value < lower_[index] - kLimitSlack || value > upper_[index] + kLimitSlack) {
         const std::string unit = angular ? " deg" : " m";
         fail("joint '" + joint.name + "' value " + limitText(value, angular) + unit +

@@ -44,10 +44,13 @@ void requireNoDot(const Field& key, const std::string& what) {
   }
 }
 
-/// A positive, finite size.
+/// A positive size within the workspace bound (kWorkspaceBoundMetres, 1000 m).
 double readSize(const Field& field, const std::string& what) {
   const double v = yaml_io::readNumber(field);
   if (!(v > 0) || !std::isfinite(v)) field.fail(what + " must be positive and finite");
+  if (v > kWorkspaceBoundMetres) {
+    field.fail(what + " beyond the workspace bound (at most 1000 m)");
+  }
   return v;
 }
 

@@ -61,14 +61,14 @@ class SetupReader {
   void readPackages(const Field& field) {
     for (const Entry& entry : namedEntries(field)) {
       const fs::path folder = yaml_io::readPath(entry.value);
-      if (!fs::is_directory(folder)) entry.value.fail("package folder not found");
+      if (!yaml_io::isDirectory(folder)) entry.value.fail("package folder not found");
       packages_.emplace(entry.value.key, folder);
     }
   }
 
   static fs::path readUrdfPath(const Field& field) {
     const fs::path urdf = yaml_io::readPath(field);
-    if (!fs::is_regular_file(urdf)) field.fail("URDF file not found");
+    if (!yaml_io::isRegularFile(urdf)) field.fail("URDF file not found");
     return urdf;
   }
 

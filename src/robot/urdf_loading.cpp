@@ -3,12 +3,15 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <sstream>
 
 #include "robot_model_builder.h"
+#include "stratagem/core/pose.h"
+#include "stratagem/yaml_io/yaml_reader.h"
 
 namespace stratagem::robot {
 
@@ -17,6 +20,35 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// The largest magnitude of a joint limit, radians or metres (a revolute joint turns a few
+/// times at most; a prismatic one stays within the workspace bound).
+constexpr double kMaxJointLimit = 1e3;
+
+/// "x y z" of a URDF vector, for messages.
+std::string vectorText(const urdf::Vector3& v) {
+  std::ostringstream text;
+  text << v.x << ' ' << v.y << ' ' << v.z;
+  return text.str();
+}
+
+bool isBounded(double v, double bound) { return std::abs(v) <= bound; }
+
+/// Throws InputError at `where` unless the origin's position is within the workspace bound and
+/// its rotation finite; `owner` names the joint or link in the message.
+void requireBoundedOrigin(const urdf::Pose& pose, const SourceLocation& where,
+                          const std::string& owner) {
+  const urdf::Vector3& p = pose.position;
+  if (!isBounded(p.x, kWorkspaceBoundMetres) || !isBounded(p.y, kWorkspaceBoundMetres) ||
+      !isBounded(p.z, kWorkspaceBoundMetres)) {
+    throw InputError(where, owner + ": origin beyond the workspace bound (at most 1000 m per axis)",
+                     "origin xyz", vectorText(p));
+  }
+  const urdf::Rotation& r = pose.rotation;
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z) || !std::isfinite(r.w)) {
+    throw InputError(where, owner + ": origin rotation is not finite", "origin rpy");
+  }
+}
 
 // ---- the URDF text: where its elements stand (urdfdom keeps no line numbers) -------------
 
@@ -48,7 +80,7 @@ struct UrdfText {
 
 std::string readText(const fs::path& file) {
   std::ifstream in(file);
-  if (!in || fs::is_directory(file)) throw InputError({file.string()}, "cannot read URDF file");
+  if (!in || yaml_io::isDirectory(file)) throw InputError({file.string()}, "cannot read URDF file");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
@@ -75,6 +107,12 @@ UrdfText indexText(const std::string& file, const std::string& text) {
       index.joints.emplace(name, at(file, *e));
       index.joint_rank.emplace(name, static_cast<int>(index.joint_rank.size()));
     } else if (e->ValueStr() == "link") {
+      if (index.links.size() == kMaxUrdfLinks) {
+        throw InputError(
+            at(file, *e),
+            "too many links: a URDF may have at most " + std::to_string(kMaxUrdfLinks) + " links",
+            "link", name);
+      }
       index.links.emplace(name, at(file, *e));
       auto& shapes = index.collisions[name];
       for (const TiXmlElement* c = e->FirstChildElement("collision"); c;
@@ -115,7 +153,12 @@ class UrdfdomMessages : public console_bridge::OutputHandler {
 
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& file, const std::string& text) {
   UrdfdomMessages messages;
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (const std::exception& e) {  // urdfdom lets some of its parse errors escape
+    throw InputError({file}, std::string("urdfdom cannot parse this URDF: ") + e.what());
+  }
   if (!model) {
     const std::string why = messages.errors().empty() ? "" : ": " + messages.errors();
     throw InputError({file}, "urdfdom cannot parse this URDF" + why);
@@ -147,7 +190,7 @@ class MeshResolver {
     if (uri.starts_with(kPackage)) return resolvePackage(uri, uri.substr(kPackage.size()), where);
     fs::path path(uri.starts_with(kFile) ? uri.substr(kFile.size()) : uri);
     if (path.is_relative()) path = folder_ / path;
-    if (!fs::is_regular_file(path)) throw InputError(where, "mesh file not found", "mesh", uri);
+    if (!yaml_io::isRegularFile(path)) throw InputError(where, "mesh file not found", "mesh", uri);
     return path.lexically_normal();
   }
 
@@ -166,7 +209,7 @@ class MeshResolver {
     for (const fs::path& folder : options_.package_paths)
       candidates.push_back(folder / name / tail);
     for (const fs::path& candidate : candidates) {
-      if (fs::is_regular_file(candidate)) return candidate.lexically_normal();
+      if (yaml_io::isRegularFile(candidate)) return candidate.lexically_normal();
     }
     throw InputError(where,
                      "mesh not found: give package '" + name +
@@ -179,33 +222,62 @@ class MeshResolver {
   const LoadOptions& options_;
 };
 
+/// Throws InputError at `where` unless `size` (key `key` of the geometry) is positive and within
+/// the workspace bound.
+void requireSize(double size, const std::string& key, const SourceLocation& where,
+                 const std::string& link) {
+  if (!(size > 0) || size > kWorkspaceBoundMetres) {
+    std::ostringstream value;
+    value << size;
+    throw InputError(where,
+                     "link '" + link + "': collision " + key +
+                         " must be positive and at most the workspace bound (1000 m)",
+                     key, value.str());
+  }
+}
+
 CollisionShape toShape(const urdf::Collision& collision, const MeshResolver& meshes,
-                       const SourceLocation& where) {
+                       const SourceLocation& where, const std::string& link) {
   CollisionShape shape;
+  requireBoundedOrigin(collision.origin, where, "link '" + link + "' collision");
   shape.origin = toIsometry(collision.origin);
+  if (!collision.geometry)
+    throw InputError(where, "link '" + link + "': collision without geometry");
   const urdf::Geometry& geometry = *collision.geometry;
   switch (geometry.type) {
     case urdf::Geometry::BOX: {
       const auto& dim = static_cast<const urdf::Box&>(geometry).dim;
+      for (const double d : {dim.x, dim.y, dim.z}) requireSize(d, "box size", where, link);
       shape.kind = CollisionShape::Kind::kBox;
       shape.size = {dim.x, dim.y, dim.z};
       break;
     }
     case urdf::Geometry::SPHERE:
+      requireSize(static_cast<const urdf::Sphere&>(geometry).radius, "radius", where, link);
       shape.kind = CollisionShape::Kind::kSphere;
       shape.size = {static_cast<const urdf::Sphere&>(geometry).radius, 0, 0};
       break;
     case urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+      requireSize(cylinder.radius, "radius", where, link);
+      requireSize(cylinder.length, "length", where, link);
       shape.kind = CollisionShape::Kind::kCylinder;
       shape.size = {cylinder.radius, cylinder.length, 0};
       break;
     }
     case urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
+      const urdf::Vector3& scale = mesh.scale;
+      for (const double f : {scale.x, scale.y, scale.z}) {
+        if (!(f != 0) || !isBounded(f, kWorkspaceBoundMetres)) {
+          throw InputError(where,
+                           "link '" + link + "': mesh scale must be non-zero and within +-1000",
+                           "scale", vectorText(scale));
+        }
+      }
       shape.kind = CollisionShape::Kind::kMesh;
       shape.mesh = meshes.resolve(mesh.filename, where);
-      shape.mesh_scale = {mesh.scale.x, mesh.scale.y, mesh.scale.z};
+      shape.mesh_scale = {scale.x, scale.y, scale.z};
       break;
     }
   }
@@ -237,7 +309,7 @@ class TreeReader {
     added.parent_joint = parent_joint;
     for (std::size_t i = 0; i < link.collision_array.size(); ++i) {
       added.collisions.push_back(
-          toShape(*link.collision_array[i], meshes_, text_.collision(link.name, i)));
+          toShape(*link.collision_array[i], meshes_, text_.collision(link.name, i), link.name));
     }
     std::vector<urdf::JointSharedPtr> children = link.child_joints;
     std::sort(children.begin(), children.end(),
@@ -263,10 +335,15 @@ class TreeReader {
     joint.name = in.name;
     joint.parent = parent;
     joint.child = static_cast<LinkId>(out_.links().size());
+    requireBoundedOrigin(in.parent_to_joint_origin_transform, text_.joint(in.name),
+                         "joint '" + in.name + "'");
     joint.origin = toIsometry(in.parent_to_joint_origin_transform);
     joint.type = toType(in);
     if (joint.type == JointType::kFixed) return joint;
     joint.axis = {in.axis.x, in.axis.y, in.axis.z};
+    if (!std::isfinite(joint.axis.norm())) {
+      fail(in, "joint axis must be finite, of finite length (" + vectorText(in.axis) + ")");
+    }
     if (joint.axis.norm() < 1e-12) fail(in, "zero joint axis");
     joint.axis.normalize();
     readLimits(in, joint);
@@ -301,6 +378,12 @@ class TreeReader {
       return;
     }
     if (!limits) fail(in, "a revolute or prismatic joint needs <limit>");
+    if (!isBounded(limits->lower, kMaxJointLimit) || !isBounded(limits->upper, kMaxJointLimit)) {
+      std::ostringstream text;
+      text << "limits [" << limits->lower << ", " << limits->upper
+           << "] must be finite and within +-1000 (rad or m)";
+      fail(in, text.str());
+    }
     if (limits->lower > limits->upper) fail(in, "lower limit exceeds upper limit");
     joint.lower = limits->lower;
     joint.upper = limits->upper;
@@ -333,6 +416,9 @@ class TreeReader {
     if (target == by_name.end()) fail(in, "mimics unknown joint '" + in.mimic->joint_name + "'");
     if (out_.joints()[target->second].type == JointType::kFixed) {
       fail(in, "mimics fixed joint '" + in.mimic->joint_name + "'");
+    }
+    if (!std::isfinite(in.mimic->multiplier) || !std::isfinite(in.mimic->offset)) {
+      fail(in, "mimic multiplier and offset must be finite");
     }
     return Joint::Mimic{target->second, in.mimic->multiplier, in.mimic->offset};
   }
@@ -381,6 +467,10 @@ LinkId rigidRoot(const RobotModel& model, LinkId link) {
 std::vector<std::pair<LinkId, LinkId>> adjacentPairs(const RobotModel& model) {
   std::vector<std::pair<LinkId, LinkId>> pairs;
   const auto& links = model.links();
+  std::vector<LinkId> roots(links.size());  // rigidRoot of every link, once (parents first)
+  for (LinkId link = 0; link < static_cast<LinkId>(links.size()); ++link) {
+    roots[link] = rigidRoot(model, link);
+  }
   for (LinkId link = 1; link < static_cast<LinkId>(links.size()); ++link) {
     for (JointId j = links[link].parent_joint; j >= 0;) {
       const LinkId ancestor = model.joints()[j].parent;
@@ -388,9 +478,9 @@ std::vector<std::pair<LinkId, LinkId>> adjacentPairs(const RobotModel& model) {
       if (!links[ancestor].collisions.empty()) break;
       j = links[ancestor].parent_joint;
     }
-    const LinkId root = rigidRoot(model, link);
+    const LinkId root = roots[link];
     for (LinkId other = root; other < link; ++other) {
-      if (rigidRoot(model, other) == root) pairs.emplace_back(other, link);
+      if (roots[other] == root) pairs.emplace_back(other, link);
     }
   }
   return pairs;
@@ -420,6 +510,11 @@ void RobotModelBuilder::finish() {
 RobotModel readUrdfModel(const fs::path& urdf, const std::map<std::string, fs::path>& packages,
                          const LoadOptions& options) {
   const std::string file = urdf.string();
+  std::error_code error;
+  if (const auto bytes = fs::file_size(urdf, error); !error && bytes > kMaxUrdfBytes) {
+    throw InputError({file}, "URDF file too large: " + std::to_string(bytes) + " bytes, at most " +
+                                 std::to_string(kMaxUrdfBytes) + " (64 MiB) are read");
+  }
   const std::string text = readText(urdf);
   const UrdfText index = indexText(file, text);
   const urdf::ModelInterfaceSharedPtr parsed = parseUrdf(file, text);

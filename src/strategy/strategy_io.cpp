@@ -214,35 +214,63 @@ std::vector<Node> readNodes(const Field& field) {
   return nodes;
 }
 
-/// The id a `from`/`to` field names, which must be a node of the graph.
-std::string readNodeRef(const Field& field, const std::vector<Node>& nodes) {
+/// The id a `from`/`to` field names, which must be a node of the graph (`ids`: its node ids).
+std::string readNodeRef(const Field& field, const std::set<std::string>& ids) {
   std::string id = readString(field);
-  if (std::none_of(nodes.begin(), nodes.end(), [&](const Node& n) { return n.id == id; })) {
-    field.fail("undefined node");
-  }
+  if (!ids.count(id)) field.fail("undefined node");
   return id;
 }
 
-/// Loads strategy files once each, refusing include cycles.
+/// How large a strategy is with its sub-strategies inlined (as expandHierarchy gives it).
+struct ExpandedSize {
+  std::size_t nodes = 0;  ///< nodes, each inlined sub-strategy's start and target merged
+  std::size_t arcs = 0;   ///< arcs and conditional arcs
+};
+
+/// Loads strategy files once each, refusing include cycles, nesting beyond
+/// kMaxSubStrategyDepth and expanded sizes beyond kMaxStrategyNodes and kMaxStrategyArcs.
 class Loader {
  public:
   /// Loads `file` (named in messages as written); `include` is the `strategy:` field that
   /// names it (nullptr for the top file).
   std::shared_ptr<const StrategyGraph> load(const fs::path& file, const Field* include);
+  /// Counts `nodes` and `arcs` more into the expanded size of the file being read; throws
+  /// InputError at `field` when that passes a limit.
+  void count(std::size_t nodes, std::size_t arcs, const Field& field);
+  /// The expanded size of a graph this loader gave.
+  ExpandedSize sizeOf(const StrategyGraph& graph) const { return sizes_.at(&graph); }
 
  private:
   std::map<fs::path, std::shared_ptr<const StrategyGraph>> cache_;  ///< by canonical path
   std::vector<fs::path> chain_;  ///< canonical paths of the files being loaded, outermost first
+  std::vector<ExpandedSize> counting_;  ///< the expanded size so far of each file of chain_
+  std::map<const StrategyGraph*, ExpandedSize> sizes_;  ///< of every graph loaded
 };
+
+void Loader::count(std::size_t nodes, std::size_t arcs, const Field& field) {
+  ExpandedSize& size = counting_.back();
+  size.nodes += nodes;
+  size.arcs += arcs;
+  if (size.nodes > kMaxStrategyNodes) {
+    field.fail("too many nodes: a strategy may have at most " + std::to_string(kMaxStrategyNodes) +
+               " nodes, its sub-strategies inlined");
+  }
+  if (size.arcs > kMaxStrategyArcs) {
+    field.fail("too many arcs: a strategy may have at most " + std::to_string(kMaxStrategyArcs) +
+               " arcs, its sub-strategies inlined");
+  }
+}
 
 SubStrategy readSubStrategy(const Field& field, Loader& loader) {
   SubStrategy sub;
   sub.path = readString(field);
   sub.graph = loader.load(yaml_io::readPath(field), &field);
+  const ExpandedSize size = loader.sizeOf(*sub.graph);
+  loader.count(size.nodes - 2, size.arcs, field);  // its start and target are the arc's ends
   return sub;
 }
 
-Arc readArc(const Field& field, const std::vector<Node>& nodes, Loader& loader) {
+Arc readArc(const Field& field, const std::set<std::string>& nodes, Loader& loader) {
   const MapReader map(field, {"from", "to", "duration", "moving", "constraints", "strategy",
                               "allowed_contacts", "contact_depth"});
   Arc arc;
@@ -277,7 +305,7 @@ Arc readArc(const Field& field, const std::vector<Node>& nodes, Loader& loader) 
   return arc;
 }
 
-ConditionalArc readConditionalArc(const Field& field, const std::vector<Node>& nodes) {
+ConditionalArc readConditionalArc(const Field& field, const std::set<std::string>& nodes) {
   const MapReader map(field, {"from", "to", "priority", "condition"});
   ConditionalArc arc;
   arc.where = field.where();
@@ -304,13 +332,21 @@ StrategyGraph readGraph(const fs::path& file, const yaml_io::Document& document,
   graph.name = readString(map.required("strategy"));
   if (const Field* robot = map.find("robot")) graph.robot = yaml_io::readPath(*robot);
   if (const Field* scene = map.find("scene")) graph.scene = yaml_io::readPath(*scene);
-  graph.nodes = readNodes(map.required("nodes"));
-  graph.arcs = readList(map.required("arcs"), "a list of arcs",
-                        [&](const Field& f) { return readArc(f, graph.nodes, loader); });
+  const Field& nodes = map.required("nodes");
+  graph.nodes = readNodes(nodes);
+  loader.count(graph.nodes.size(), 0, nodes);
+  std::set<std::string> ids;
+  for (const Node& node : graph.nodes) ids.insert(node.id);
+  graph.arcs = readList(map.required("arcs"), "a list of arcs", [&](const Field& f) {
+    loader.count(0, 1, f);
+    return readArc(f, ids, loader);
+  });
   if (const Field* conditional = map.find("conditional_arcs")) {
     graph.conditional_arcs =
-        readList(*conditional, "a list of conditional arcs",
-                 [&](const Field& f) { return readConditionalArc(f, graph.nodes); });
+        readList(*conditional, "a list of conditional arcs", [&](const Field& f) {
+          loader.count(0, 1, f);
+          return readConditionalArc(f, ids);
+        });
   }
   checkStructure(graph);
   return graph;
@@ -325,7 +361,7 @@ std::string chainText(const std::vector<fs::path>& chain, const fs::path& last) 
 std::shared_ptr<const StrategyGraph> Loader::load(const fs::path& file, const Field* include) {
   std::error_code error;
   const fs::path canonical = fs::canonical(file, error);
-  if (error || !fs::is_regular_file(canonical)) {
+  if (error || !yaml_io::isRegularFile(canonical)) {
     if (include) include->fail("sub-strategy file not found");
     throw InputError({file.string()}, "cannot read strategy file");
   }
@@ -333,9 +369,16 @@ std::shared_ptr<const StrategyGraph> Loader::load(const fs::path& file, const Fi
     include->fail("sub-strategy includes itself: " + chainText(chain_, canonical));
   }
   if (const auto cached = cache_.find(canonical); cached != cache_.end()) return cached->second;
+  if (chain_.size() > kMaxSubStrategyDepth) {
+    include->fail("sub-strategies nested too deep: at most " +
+                  std::to_string(kMaxSubStrategyDepth) + " levels below the top strategy");
+  }
   const yaml_io::Document document = yaml_io::parseFile(file, "strategy file");
   chain_.push_back(canonical);
+  counting_.emplace_back();
   auto graph = std::make_shared<const StrategyGraph>(readGraph(file, document, *this));
+  sizes_.emplace(graph.get(), counting_.back());
+  counting_.pop_back();
   chain_.pop_back();
   cache_.emplace(canonical, graph);
   return graph;

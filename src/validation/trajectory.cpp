@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "stratagem/core/error.h"
+#include "stratagem/core/pose.h"
 
 namespace stratagem::validation {
 namespace {
@@ -31,9 +32,12 @@ const Json& member(const Json& object, const std::string& name, const std::strin
   return *it;
 }
 
+/// A finite number (JSON has no infinities, but a literal such as 1e999 overflows to one).
 double number(const Json& value, const std::string& key, const std::string& file) {
   if (!value.is_number()) fail(file, "expected a number", key);
-  return value.get<double>();
+  const double v = value.get<double>();
+  if (!std::isfinite(v)) fail(file, "expected a finite number", key);
+  return v;
 }
 
 std::vector<std::string> readJointNames(const Json& root, const robot::RobotModel& robot,
@@ -75,6 +79,11 @@ std::vector<double> readVector(const Json& value, const std::string& name, std::
 Eigen::Isometry3d readPose(const Json& value, const std::string& key, const std::string& file) {
   if (!value.is_object()) fail(file, "expected an object with xyz and quat_wxyz", key);
   const std::vector<double> xyz = readVector(value, "xyz", 3, key, file);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(std::abs(xyz[i]) <= kWorkspaceBoundMetres))
+      fail(file, "coordinate beyond the workspace bound (at most 1000 m from the origin per axis)",
+           key + ".xyz[" + std::to_string(i) + "]");
+  }
   const std::vector<double> wxyz = readVector(value, "quat_wxyz", 4, key, file);
   Eigen::Quaterniond rotation(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
   if (!(rotation.norm() > 1e-9)) fail(file, "a quaternion of norm 0", key + ".quat_wxyz");
@@ -151,7 +160,7 @@ Trajectory parseTrajectory(const std::string& text, const std::string& file,
   Json root;
   try {
     root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number overflow
     fail(file, std::string("invalid JSON: ") + e.what(), "");
   }
   if (!root.is_object()) fail(file, "expected a JSON object", "");
@@ -170,6 +179,13 @@ Trajectory parseTrajectory(const std::string& text, const std::string& file,
 Trajectory loadTrajectory(const std::filesystem::path& file, const robot::RobotModel& robot) {
   std::ifstream in(file);
   if (!in) fail(file.string(), "cannot read the file", "");
+  std::error_code error;
+  if (const auto bytes = std::filesystem::file_size(file, error);
+      !error && bytes > kMaxTrajectoryBytes)
+    fail(file.string(),
+         "file too large: " + std::to_string(bytes) + " bytes, at most " +
+             std::to_string(kMaxTrajectoryBytes) + " (256 MiB) are read",
+         "");
   std::ostringstream text;
   text << in.rdbuf();
   return parseTrajectory(text.str(), file.string(), robot);

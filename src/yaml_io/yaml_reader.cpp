@@ -30,18 +30,57 @@ SourceLocation locate(const Document& document, const YAML::Mark& mark) {
 
 bool isQuoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
 
+/// Throws InputError when `root`, its aliases expanded (every visit of a node counts, as every
+/// reader of the document would make it), has more than kMaxYamlNodes nodes. Iterative, so a
+/// deep document does not exhaust the stack; stops counting at the limit, so an alias bomb
+/// ("billion laughs") or an alias cycle costs at most kMaxYamlNodes steps.
+void requireBoundedExpansion(const YAML::Node& root, const std::string& file) {
+  std::vector<YAML::Node> pending{root};
+  std::size_t visited = 0;
+  while (!pending.empty()) {
+    const YAML::Node node = pending.back();
+    pending.pop_back();
+    if (++visited > kMaxYamlNodes) {
+      const YAML::Mark mark = node.Mark();
+      throw InputError({file, mark.line + 1, mark.column + 1},
+                       "document too large: at most " + std::to_string(kMaxYamlNodes) +
+                           " YAML nodes, aliases (*name) expanded, are read");
+    }
+    if (node.IsMap()) {
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        pending.push_back(it->first);
+        pending.push_back(it->second);
+      }
+    } else if (node.IsSequence()) {
+      for (auto it = node.begin(); it != node.end(); ++it) pending.push_back(*it);
+    }
+  }
+}
+
 }  // namespace
 
 Document parseFile(const fs::path& file, std::string_view what) {
   std::ifstream in(file);
-  if (!in || fs::is_directory(file)) {
+  if (!in || isDirectory(file)) {
     throw InputError({file.string()}, "cannot read " + std::string(what));
+  }
+  std::error_code error;
+  const std::uintmax_t bytes = fs::file_size(file, error);
+  if (!error && bytes > kMaxYamlBytes) {
+    throw InputError({file.string()}, std::string(what) + " too large: " + std::to_string(bytes) +
+                                          " bytes, at most " + std::to_string(kMaxYamlBytes) +
+                                          " (64 MiB) are read");
   }
   std::stringstream text;
   text << in.rdbuf();
+  if (text.str().size() > kMaxYamlBytes) {  // a pipe or special file that has no size
+    throw InputError({file.string()}, std::string(what) + " too large: at most " +
+                                          std::to_string(kMaxYamlBytes) + " bytes (64 MiB)");
+  }
   try {
     YAML::Node root = YAML::Load(text.str());
     if (root.IsNull()) throw InputError({file.string(), 1, 1}, "empty " + std::string(what));
+    requireBoundedExpansion(root, file.string());
     return {file.string(), file.parent_path(), root};
   } catch (const YAML::Exception& e) {
     throw InputError({file.string(), e.mark.line + 1, e.mark.column + 1},
@@ -172,12 +211,40 @@ Eigen::Vector3d readVector3(const Field& field) {
   return {v[0], v[1], v[2]};
 }
 
+double readCoordinate(const Field& field) {
+  const double v = readNumber(field);
+  if (!(std::abs(v) <= kWorkspaceBoundMetres)) {
+    field.fail("coordinate beyond the workspace bound (at most 1000 m from the origin per axis)");
+  }
+  return v;
+}
+
 Pose readPose(const Field& field) {
   const MapReader map(field, {"xyz", "rpy_deg"});
   Pose pose;
-  if (const Field* xyz = map.find("xyz")) pose.xyz = readVector3(*xyz);
-  if (const Field* rpy = map.find("rpy_deg")) pose.rpy_deg = readVector3(*rpy);
+  if (const Field* xyz = map.find("xyz")) {
+    pose.xyz = readVector3(*xyz);
+    for (std::size_t i = 0; i < 3; ++i) readCoordinate(xyz->element(i));
+  }
+  if (const Field* rpy = map.find("rpy_deg")) {
+    pose.rpy_deg = readVector3(*rpy);
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!(std::abs(pose.rpy_deg[static_cast<Eigen::Index>(i)]) <= kMaxRpyDegrees)) {
+        rpy->element(i).fail("angle outside [-360, 360] degrees");
+      }
+    }
+  }
   return pose;
+}
+
+bool isRegularFile(const fs::path& path) noexcept {
+  std::error_code error;
+  return fs::is_regular_file(path, error);
+}
+
+bool isDirectory(const fs::path& path) noexcept {
+  std::error_code error;
+  return fs::is_directory(path, error);
 }
 
 fs::path readPath(const Field& field) {

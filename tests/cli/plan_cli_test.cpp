@@ -90,5 +90,17 @@ TEST(PlanCliTest, BadOptionsExitTwo) {
   EXPECT_EQ(runStratagem("plan").exit_code, 2);  // no strategy
 }
 
+TEST(PlanCliTest, ABudgetOutsideItsRangeIsRefusedInWords) {
+  for (const char* budget : {"-1", "0", "1e308", "nan", "inf", "2e6", "soon"}) {
+    const RunResult plan =
+        runStratagem("plan '" + kSequential + "' -o /tmp/x.json --budget " + budget);
+    EXPECT_EQ(plan.exit_code, 2) << budget;
+    const std::string said = plan.out + plan.err;
+    EXPECT_NE(said.find("greater than 0 and at most 1000000 (about 11 days)"), std::string::npos)
+        << budget << ": " << said;
+    EXPECT_EQ(said.find("179769"), std::string::npos) << said;  // no 309-digit range
+  }
+}
+
 }  // namespace
 }  // namespace stratagem::test

@@ -405,5 +405,67 @@ TEST(DemonstrationTest, WriterRefusesWhatItCannotWrite) {
   EXPECT_NO_THROW(writeDemonstration(dir.path(), demo));
 }
 
+// ---- hostile input (fuzzing, bounded work) ------------------------------------------------
+
+/// A demonstration of tests/data/fuzz/demonstration/.
+fs::path fuzzDemo(const std::string& name) {
+  return fs::path(STRATAGEM_SOURCE_DIR) / "tests/data/fuzz/demonstration" / (name + ".csv");
+}
+
+TEST(DemonstrationTest, RefusesAFeatureBeyondTheWorkspaceBound) {
+  // `stratagem learn` hung in region fitting on a scene with a feature at z = 1e308.
+  const fs::path csv = fuzzDemo("far_feature");
+  const InputError e = loadError(csv);
+  EXPECT_EQ(e.where().file, fs::path(csv).replace_extension(".yaml").string());
+  EXPECT_EQ(e.where().line, 9);
+  EXPECT_EQ(e.key(), "xyz");
+  EXPECT_EQ(e.value(), "1e308");
+  EXPECT_THAT(e.problem(), HasSubstr("workspace bound (at most 1000 m"));
+}
+
+TEST(DemonstrationTest, RefusesARecordedPositionBeyondTheWorkspaceBound) {
+  const fs::path csv = fuzzDemo("far_position");
+  const InputError e = loadError(csv);
+  EXPECT_EQ(e.where().file, csv.string());
+  EXPECT_EQ(e.where().line, 3);
+  EXPECT_EQ(e.key(), "Cup.z");
+  EXPECT_EQ(e.value(), "1e+300");
+  EXPECT_THAT(e.problem(), HasSubstr("workspace bound (at most 1000 m"));
+}
+
+TEST(DemonstrationTest, RefusesAGigabyteCsvBeforeReadingIt) {
+  const test::TempDir dir;
+  const fs::path csv = writeDemo(dir, "huge", kJ + "0,0\n1,0\n", kBareYaml);
+  fs::resize_file(csv, std::uintmax_t{1} << 30);  // sparse: nothing is written
+  const InputError e = loadError(csv);
+  EXPECT_EQ(e.where().file, csv.string());
+  EXPECT_THAT(e.problem(), HasSubstr("too large: at most 268435456 bytes (256 MiB) are read"));
+}
+
+TEST(DemonstrationTest, RefusesACsvLargerThanTheGivenLimit) {
+  const test::TempDir dir;
+  const fs::path csv = writeDemo(dir, "long", kJ + "0,0\n1,0\n2,0\n", kBareYaml);
+  EXPECT_NO_THROW(loadDemonstration(csv, fs::file_size(csv)));
+  try {
+    loadDemonstration(csv, fs::file_size(csv) - 1);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.problem(), HasSubstr("too large: at most"));
+  }
+}
+
+TEST(DemonstrationTest, RefusesAnEndlessCsvAsSoonAsItPassesTheLimit) {
+  // /dev/zero has no size and never ends: reading stops at the limit.
+  const test::TempDir dir;
+  dir.write("zero.yaml", kBareYaml);
+  fs::create_symlink("/dev/zero", dir.path() / "zero.csv");
+  try {
+    loadDemonstration(dir.path() / "zero.csv", 1 << 20);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.problem(), HasSubstr("too large: at most 1048576 bytes (1 MiB)"));
+  }
+}
+
 }  // namespace
 }  // namespace stratagem::learning

@@ -179,5 +179,16 @@ TEST(EnclosingTest, RefusesNoPoints) {
   EXPECT_THROW(minimumEnclosingCircle({}, rng), UsageError);
 }
 
+TEST(EnclosingTest, RefusesNonFinitePointsAtOnce) {
+  // 40 NaN points took Welzl's recursion through every support set (learn hung for minutes).
+  Rng rng(1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Eigen::Vector2d> circle(40, Eigen::Vector2d(nan, 0));
+  std::vector<Eigen::Vector3d> ball(40,
+                                    Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity()));
+  EXPECT_THROW(minimumEnclosingCircle(circle, rng), UsageError);
+  EXPECT_THROW(minimumEnclosingBall(ball, rng), UsageError);
+}
+
 }  // namespace
 }  // namespace stratagem::learning

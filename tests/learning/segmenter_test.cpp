@@ -1,5 +1,6 @@
 #include "stratagem/learning/segmenter.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -281,6 +282,31 @@ TEST(SegmenterTest, BadModelFilesNameTheirFileAndKey) {
   EXPECT_EQ(errorKey(modelText("[1, 1, 1, 1, 1, 1]", "[1, 1, 0, 1, 1, 1]")), "scale[2]");
   EXPECT_EQ(errorKey(modelText(R"("pause_speed": 0.02, )", "")), "features.pause_speed");
   EXPECT_THROW(loadSegmenter("/nonexistent/segmenter.json"), InputError);
+}
+
+TEST(SegmenterTest, RefusesFuzzFindingsWithTheirKey) {
+  const auto fuzz = [](const std::string& name) {
+    const auto file =
+        std::filesystem::path(STRATAGEM_SOURCE_DIR) / "tests/data/fuzz/segmenter" / name;
+    try {
+      loadSegmenter(file);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().file, file.string());
+      return e;
+    }
+    ADD_FAILURE() << "no InputError for " << name;
+    return InputError({}, "none");
+  };
+  // nlohmann threw out_of_range (not parse_error) past the uncaught handler
+  const InputError overflow = fuzz("number_overflow.json");
+  EXPECT_THAT(overflow.problem(), ::testing::HasSubstr("invalid JSON"));
+  EXPECT_THAT(overflow.problem(), ::testing::HasSubstr("number overflow"));
+  // 2^31 - 1 neighbours each side: billions of feature names were being made
+  const InputError context = fuzz("huge_context.json");
+  EXPECT_EQ(context.key(), "features.context");
+  EXPECT_THAT(context.problem(), ::testing::HasSubstr("an integer in [0, 100]"));
+  EXPECT_EQ(errorKey(modelText(R"("context": 0)", R"("context": 4294967296)")), "features.context");
+  EXPECT_EQ(errorKey(modelText(R"("bias": -1)", R"("bias": 1e999)")), "");
 }
 
 }  // namespace

@@ -9,4 +9,5 @@ stratagem_test(robot_tests
 # Scenes and collision checking.
 stratagem_test(collision_tests
   SOURCES scene_test.cpp frames_test.cpp collision_test.cpp ${STRATAGEM_ALLOCATION_COUNTER}
+          ${STRATAGEM_TEMP_DIR}
   LIBS stratagem::robot stratagem::yaml_io fcl)

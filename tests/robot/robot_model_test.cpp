@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "kinematics_support.h"
 
 namespace stratagem::robot {
@@ -498,6 +500,98 @@ TEST(PaperRobotTest, BimanualArmsHaveSevenJointsAndHandsThirteen) {
   const RobotModel model = RobotModel::load(file);
   for (const char* arm : {"H1", "H2"}) EXPECT_EQ(model.findManipulator(arm)->q_indices.size(), 7u);
   for (const char* hand : {"G1", "G2"}) EXPECT_EQ(model.findHand(hand)->q_indices.size(), 13u);
+}
+
+// ---- hostile input (fuzzing, bounded work) ------------------------------------------------
+
+/// A URDF of tests/data/fuzz/urdf/ and what its error must say.
+struct FuzzUrdf {
+  const char* file;     ///< the file name
+  const char* message;  ///< what() must contain this after "FILE:"
+};
+
+void PrintTo(const FuzzUrdf& bad, std::ostream* out) { *out << bad.file; }
+
+const FuzzUrdf kFuzzUrdfs[] = {
+    {"far_origin.urdf",
+     "5:3: joint 'j1': origin beyond the workspace bound (at most 1000 m per axis) (key 'origin "
+     "xyz', value '0 1e+308 0')"},
+    {"huge_limit.urdf", "5:3: limits [-1e+300, 1] must be finite and within +-1000 (rad or m)"},
+    {"huge_cylinder.urdf",
+     "5:5: link 'base': collision length must be positive and at most the workspace bound "
+     "(1000 m) (key 'length', value '1e+300')"},
+    {"huge_axis.urdf",
+     "5:3: joint axis must be finite, of finite length (1e+308 1e+308 0) (key 'joint', value "
+     "'j1')"},
+};
+
+class FuzzUrdfTest : public ::testing::TestWithParam<FuzzUrdf> {};
+
+TEST_P(FuzzUrdfTest, IsRefusedAtItsElement) {
+  const fs::path urdf = sourcePath("tests/data/fuzz/urdf/") / GetParam().file;
+  EXPECT_THAT(inputErrorOf([&] { RobotModel::loadUrdf(urdf); }).what(),
+              HasSubstr(urdf.string() + ":" + GetParam().message));
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, FuzzUrdfTest, ::testing::ValuesIn(kFuzzUrdfs),
+                         [](const auto& info) {
+                           std::string name = info.param.file;
+                           return name.substr(0, name.find('.'));
+                         });
+
+TEST(RobotModelTest, EveryUrdfFuzzFindingIsTested) {
+  std::set<std::string> files, tested;
+  for (const auto& entry : fs::directory_iterator(sourcePath("tests/data/fuzz/urdf"))) {
+    files.insert(entry.path().filename().string());
+  }
+  for (const FuzzUrdf& bad : kFuzzUrdfs) tested.insert(bad.file);
+  EXPECT_EQ(files, tested);
+}
+
+/// A chain of `links` links joined by joints of `type` ("revolute" or "fixed"), one link a line
+/// after the <robot> line (link i on line i + 2).
+std::string chainUrdf(int links, const std::string& type) {
+  std::string text = "<robot name=\"chain\">\n";
+  for (int i = 0; i < links; ++i) text += "<link name=\"l" + std::to_string(i) + "\"/>\n";
+  for (int i = 0; i + 1 < links; ++i) {
+    text +=
+        "<joint name=\"j" + std::to_string(i) + "\" type=\"" + type + "\"><parent link=\"l" +
+        std::to_string(i) + "\"/><child link=\"l" + std::to_string(i + 1) + "\"/>" +
+        (type == "fixed" ? "" : "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>") +
+        "</joint>\n";
+  }
+  return text + "</robot>\n";
+}
+
+TEST(RobotModelTest, RefusesFiveThousandLinksWithTheLimit) {
+  const fs::path urdf =
+      writeFile(scratchFolder("many_links"), "many.urdf", chainUrdf(5000, "revolute"));
+  const InputError error = inputErrorOf([&] { RobotModel::loadUrdf(urdf); });
+  EXPECT_EQ(error.where().file, urdf.string());
+  EXPECT_EQ(error.where().line, 1002);  // link 1000, the 1001st
+  EXPECT_EQ(error.key(), "link");
+  EXPECT_EQ(error.value(), "l1000");
+  EXPECT_THAT(error.problem(), HasSubstr("at most 1000 links"));
+}
+
+TEST(RobotModelTest, LoadsTheMostLinksOfOneRigidBodyQuickly) {
+  // 1000 links joined by fixed joints: every pair of them is disabled (one rigid body). Finding
+  // the body of each link once keeps this quadratic; it was cubic (minutes at 5000 links).
+  const fs::path urdf =
+      writeFile(scratchFolder("rigid_links"), "rigid.urdf", chainUrdf(1000, "fixed"));
+  const RobotModel model = RobotModel::loadUrdf(urdf);
+  EXPECT_EQ(model.links().size(), 1000u);
+  EXPECT_TRUE(model.collisionDisabled(0, 999));
+}
+
+TEST(RobotSetupTest, RefusesAUrdfNameTheSystemRefuses) {
+  // fuzz finding: std::filesystem::is_regular_file threw filesystem_error (File name too long)
+  const fs::path setup = sourcePath("tests/data/fuzz/robot_setup/long_urdf_name.yaml");
+  const InputError error = inputErrorOf([&] { RobotModel::load(setup); });
+  EXPECT_EQ(error.where().file, setup.string());
+  EXPECT_EQ(error.where().line, 2);
+  EXPECT_EQ(error.key(), "urdf");
+  EXPECT_THAT(error.problem(), HasSubstr("URDF file not found"));
 }
 
 }  // namespace

@@ -7,7 +7,10 @@
 
 #include "collision_support.h"
 #include "stratagem/core/pose.h"
+#include "stratagem/robot/collision.h"
+#include "stratagem/robot/kinematics.h"
 #include "stratagem/yaml_io/yaml_reader.h"
+#include "temp_dir.h"
 
 namespace stratagem::robot {
 namespace {
@@ -273,6 +276,75 @@ TEST(SceneTest, EmitsTheSceneFormat) {
   scene.objects[0].shape.kind = CollisionShape::Kind::kMesh;
   YAML::Emitter mesh;
   EXPECT_THROW(emitScene(mesh, scene), UsageError);
+}
+
+// ---- hostile input (fuzzing) --------------------------------------------------------------
+
+/// A scene of tests/data/fuzz/scene/ and what its error must say.
+struct FuzzScene {
+  const char* file;     ///< without ".yaml"
+  int line;             ///< 1-based line of the error
+  const char* key;      ///< the key the error names
+  const char* value;    ///< the value the error names
+  const char* problem;  ///< a part of the problem text
+};
+
+void PrintTo(const FuzzScene& bad, std::ostream* out) { *out << bad.file; }
+
+const FuzzScene kFuzzScenes[] = {
+    // `robot check` segfaulted in FCL's broad phase (bounding volumes overflow) for this box
+    {"far_box", 12, "xyz", "1e308", "workspace bound (at most 1000 m"},
+    {"far_feature", 7, "xyz", "1e308", "workspace bound (at most 1000 m"},
+    {"huge_box", 4, "box", "1e300", "beyond the workspace bound (at most 1000 m)"},
+    {"infinite_rpy", 4, "rpy_deg", ".inf", "outside [-360, 360] degrees"},
+    {"alias_bomb", 2, "", "", "at most 1000000 YAML nodes"},
+};
+
+class FuzzSceneTest : public ::testing::TestWithParam<FuzzScene> {};
+
+TEST_P(FuzzSceneTest, IsRefusedWithLineKeyAndValue) {
+  const FuzzScene& bad = GetParam();
+  const auto file = sourcePath(std::string("tests/data/fuzz/scene/") + bad.file + ".yaml");
+  try {
+    loadScene(file);
+    FAIL() << "loaded without error";
+  } catch (const InputError& e) {
+    SCOPED_TRACE(e.what());
+    EXPECT_EQ(e.where().file, file.string());
+    EXPECT_EQ(e.where().line, bad.line);
+    EXPECT_GT(e.where().column, 0);
+    EXPECT_EQ(e.key(), bad.key);
+    EXPECT_EQ(e.value(), bad.value);
+    EXPECT_THAT(e.problem(), HasSubstr(bad.problem));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, FuzzSceneTest, ::testing::ValuesIn(kFuzzScenes),
+                         [](const auto& info) { return std::string(info.param.file); });
+
+TEST(SceneTest, EveryFuzzFindingIsTested) {
+  std::set<std::string> files, tested;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(sourcePath("tests/data/fuzz/scene"))) {
+    files.insert(entry.path().stem().string());
+  }
+  for (const FuzzScene& bad : kFuzzScenes) tested.insert(bad.file);
+  EXPECT_EQ(files, tested);
+}
+
+TEST(SceneTest, AnObjectAtTheWorkspaceBoundIsCheckedForCollisions) {
+  // far_box.yaml with the box at the bound instead: loads, and `robot check` builds it.
+  std::string text = test::readFile(sourcePath("tests/data/fuzz/scene/far_box.yaml"));
+  text.replace(text.find("1e308"), 5, "-1000");
+  const test::TempDir dir;
+  const RobotModel robot = RobotModel::load(sourcePath("data/robots/bimanual_lwr.yaml"));
+  const Scene scene = loadScene(dir.write("kitchen.yaml", text));
+  validateScene(scene, robot);
+  const CollisionModel collision(robot, scene);
+  RobotData data(robot);
+  forwardKinematics(robot, data, startConfiguration(robot, scene));
+  CollisionData collision_data(collision);
+  EXPECT_FALSE(checkCollisions(collision, collision_data, data).inCollision());
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "temp_dir.h"
 #include "test_support.h"
 
 namespace stratagem::strategy {
@@ -279,6 +280,112 @@ TEST(StrategyIoTest, GraspsAndReleasesFollowWhatIsHeld) {
   cup.nodes[3].attach.clear();
   cup.nodes[3].detach = {{"Cup", {}}};
   EXPECT_THAT(graspError(cup, standingBlock()).problem(), HasSubstr("not held"));
+}
+
+// ---- hostile input (fuzzing, bounded work) ------------------------------------------------
+
+/// A chain strategy `name` of `n` nodes n0 ... n{n-1}; arc i (from n{i}) includes `sub` when
+/// `sub` is given and i < includes.
+std::string chainText(const std::string& name, int n, const std::string& sub = {},
+                      int includes = 0) {
+  std::string text = "strategy: " + name + "\nnodes:\n";
+  for (int i = 0; i < n; ++i) text += "  - id: n" + std::to_string(i) + "\n";
+  text += "arcs:\n";
+  for (int i = 0; i + 1 < n; ++i) {
+    text += "  - {from: n" + std::to_string(i) + ", to: n" + std::to_string(i + 1) +
+            (i < includes ? ", strategy: " + sub : ", duration: [0.1, 1]") + "}\n";
+  }
+  return text;
+}
+
+TEST(StrategyIoTest, RefusesACoordinateBeyondTheWorkspaceBound) {
+  const auto file = test_support::sourcePath("tests/data/fuzz/strategy/far_offset.yaml");
+  try {
+    loadStrategy(file);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, file.string());
+    EXPECT_EQ(e.where().line, 11);
+    EXPECT_EQ(e.key(), "xyz");
+    EXPECT_EQ(e.value(), "1e308");
+    EXPECT_THAT(e.problem(), HasSubstr("workspace bound (at most 1000 m"));
+  }
+}
+
+TEST(StrategyIoTest, LoadsTheLargestStrategyAllowed) {
+  const test::TempDir dir;
+  const StrategyGraph g =
+      loadStrategy(dir.write("big.yaml", chainText("big", static_cast<int>(kMaxStrategyNodes))));
+  EXPECT_EQ(g.nodes.size(), kMaxStrategyNodes);
+  EXPECT_EQ(g.arcs.size(), kMaxStrategyNodes - 1);
+}
+
+TEST(StrategyIoTest, RefusesTenThousandNodesWithTheLimit) {
+  const test::TempDir dir;
+  const auto file = dir.write("huge.yaml", chainText("huge", 10'000));
+  try {
+    loadStrategy(file);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, file.string());
+    EXPECT_EQ(e.where().line, 3);  // the first node, where the list of nodes starts
+    EXPECT_EQ(e.key(), "nodes");
+    EXPECT_THAT(e.problem(), HasSubstr("at most 2000 nodes"));
+  }
+}
+
+TEST(StrategyIoTest, RefusesSubStrategiesNestedAThousandDeep) {
+  const test::TempDir dir;
+  for (int level = 0; level < 1000; ++level) {
+    const std::string name = "level" + std::to_string(level);
+    dir.write(name + ".yaml",
+              chainText(name, 2, "level" + std::to_string(level + 1) + ".yaml", level < 999));
+  }
+  try {
+    loadStrategy(dir.path() / "level0.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    SCOPED_TRACE(e.what());
+    EXPECT_EQ(e.where().file, (dir.path() / "level64.yaml").string());
+    EXPECT_EQ(e.where().line, 6);
+    EXPECT_EQ(e.key(), "strategy");
+    EXPECT_EQ(e.value(), "level65.yaml");
+    EXPECT_THAT(e.problem(), HasSubstr("nested too deep: at most 64 levels"));
+  }
+}
+
+TEST(StrategyIoTest, RefusesAnIncludeBombByItsInlinedSize) {
+  // Each level includes the next twice: 2^30 copies of the innermost strategy once inlined.
+  const test::TempDir dir;
+  for (int level = 0; level < 30; ++level) {
+    const std::string name = "bomb" + std::to_string(level);
+    dir.write(name + ".yaml", chainText(name, 3, "bomb" + std::to_string(level + 1) + ".yaml", 2));
+  }
+  dir.write("bomb30.yaml", chainText("bomb30", 3));
+  try {
+    loadStrategy(dir.path() / "bomb0.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    SCOPED_TRACE(e.what());
+    EXPECT_EQ(e.key(), "strategy");
+    EXPECT_GT(e.where().line, 0);
+    EXPECT_THAT(e.problem(), HasSubstr("at most 2000 nodes, its sub-strategies inlined"));
+  }
+}
+
+TEST(StrategyIoTest, RefusesAnAliasBomb) {
+  const test::TempDir dir;
+  std::string text =
+      test::readFile(test_support::sourcePath("tests/data/fuzz/scene/alias_bomb.yaml"));
+  const auto file = dir.write("laughs.yaml", "strategy: laughs\n" + text);
+  try {
+    loadStrategy(file);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, file.string());
+    EXPECT_GT(e.where().line, 0);
+    EXPECT_THAT(e.problem(), HasSubstr("at most 1000000 YAML nodes, aliases (*name) expanded"));
+  }
 }
 
 }  // namespace

@@ -111,7 +111,10 @@ std::vector<fs::path> strategyFiles() {
     for (const auto& entry : fs::recursive_directory_iterator(sourcePath(root))) {
       const fs::path& file = entry.path();
       const std::string relative = file.lexically_relative(sourcePath(root)).string();
-      if (file.extension() != ".yaml" || relative.find("bad/") != std::string::npos) continue;
+      if (file.extension() != ".yaml" || relative.find("bad/") != std::string::npos ||
+          relative.starts_with("fuzz/")) {
+        continue;  // refused files (fuzz/: the regression inputs of fuzzing)
+      }
       const std::string text = "\n" + test::readFile(file);
       if (text.find("\nstrategy:") != std::string::npos) files.push_back(file);
     }

@@ -32,7 +32,7 @@ TEST_F(TrajectoryTest, RoundTripsThroughJson) {
 
 TEST_F(TrajectoryTest, InterpolatesLinearlyAndClamps) {
   validation::Trajectory t;
-  t.points = {{0.0, Eigen::Vector2d(0, 0)}, {2.0, Eigen::Vector2d(2, -4)}};
+  t.points = {{0.0, Eigen::Vector2d(0, 0), {}}, {2.0, Eigen::Vector2d(2, -4), {}}};
   EXPECT_TRUE(t.at(0.5).isApprox(Eigen::Vector2d(0.5, -1)));
   EXPECT_TRUE(t.at(-1).isApprox(Eigen::Vector2d(0, 0)));
   EXPECT_TRUE(t.at(3).isApprox(Eigen::Vector2d(2, -4)));
@@ -103,6 +103,28 @@ TEST_F(TrajectoryTest, RefusesNodeTimesThatAreNotNumbers) {
   EXPECT_EQ(errorKey(json, robot_), "node_times.mid");
   json["node_times"] = nlohmann::json::array();
   EXPECT_EQ(errorKey(json, robot_), "node_times");
+}
+
+TEST_F(TrajectoryTest, RefusesANumberTooLargeForADouble) {
+  // fuzz finding: nlohmann throws out_of_range (not parse_error) for -1e3081, and it escaped
+  const auto file = std::filesystem::path(STRATAGEM_SOURCE_DIR) /
+                    "tests/data/fuzz/trajectory/number_overflow.json";
+  try {
+    validation::loadTrajectory(file, robot_);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, file.string());
+    EXPECT_NE(e.problem().find("invalid JSON"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("number overflow"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(TrajectoryTest, RefusesAnObjectBeyondTheWorkspaceBound) {
+  auto json = toJson(trajectory_);
+  json["points"][1]["objects"]["Block"] = {{"xyz", {0, 0, 1e300}}, {"quat_wxyz", {1, 0, 0, 0}}};
+  std::string problem;
+  EXPECT_EQ(errorKey(json, robot_, &problem), "points[1].objects.Block.xyz[2]");
+  EXPECT_NE(problem.find("workspace bound (at most 1000 m"), std::string::npos) << problem;
 }
 
 }  // namespace

@@ -1,1 +1,2 @@
-stratagem_test(yaml_io_tests SOURCES yaml_reader_test.cpp yaml_writer_test.cpp LIBS stratagem::yaml_io)
+stratagem_test(yaml_io_tests SOURCES yaml_reader_test.cpp yaml_writer_test.cpp ${STRATAGEM_TEMP_DIR}
+  LIBS stratagem::yaml_io)

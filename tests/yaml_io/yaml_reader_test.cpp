@@ -4,6 +4,8 @@
 
 #include <fstream>
 
+#include "temp_dir.h"
+
 namespace stratagem::yaml_io {
 namespace {
 
@@ -78,6 +80,74 @@ TEST(YamlReaderTest, RefusesEmptyFilesAndSyntaxErrors) {
   EXPECT_GT(syntax.where().line, 0);
   EXPECT_NE(errorOf([] { parseFile("/nonexistent.yaml", "test file"); }).problem().find("cannot"),
             std::string::npos);
+}
+
+// ---- hostile input (fuzzing, bounded work) ------------------------------------------------
+
+/// The InputError that parsing `file` throws.
+InputError parseError(const std::filesystem::path& file) {
+  try {
+    parseFile(file, "test file");
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError for " << file;
+  return InputError({}, "none");
+}
+
+TEST(YamlReaderTest, RefusesAnAliasBombBeforeAnyReaderWalksIt) {
+  const auto file =
+      std::filesystem::path(STRATAGEM_SOURCE_DIR) / "tests/data/fuzz/scene/alias_bomb.yaml";
+  const InputError e = parseError(file);
+  EXPECT_EQ(e.where().file, file.string());
+  EXPECT_GT(e.where().line, 0);
+  EXPECT_NE(e.problem().find("at most 1000000 YAML nodes, aliases (*name) expanded"),
+            std::string::npos)
+      << e.what();
+}
+
+TEST(YamlReaderTest, AcceptsAliasesThatStayWithinTheLimit) {
+  const test::TempDir dir;
+  const Document doc =
+      parseFile(dir.write("ok.yaml", "a: &a [1, 2, 3]\nb: *a\nc: [*a, *a]\n"), "test file");
+  EXPECT_EQ(doc.root["c"][1][2].as<int>(), 3);
+}
+
+TEST(YamlReaderTest, RefusesAFileLargerThanTheLimitBeforeReadingIt) {
+  const test::TempDir dir;
+  const auto file = dir.write("huge.yaml", "a: 1\n");
+  std::filesystem::resize_file(file, kMaxYamlBytes + 1);  // sparse: nothing is written
+  const InputError e = parseError(file);
+  EXPECT_EQ(e.where().file, file.string());
+  EXPECT_NE(e.problem().find("at most 67108864 (64 MiB) are read"), std::string::npos) << e.what();
+}
+
+TEST(YamlReaderTest, RefusesAPoseBeyondTheWorkspaceBound) {
+  const test::TempDir dir;
+  const Document doc = parseFile(dir.write("pose.yaml",
+                                           "p: {xyz: [0, 1e308, 0]}\nq: {rpy_deg: [0, 0, 361]}\n"
+                                           "r: {xyz: [-1000, 1000, 0], rpy_deg: [-360, 360, 0]}\n"),
+                                 "test file");
+  const MapReader map(Field::root(doc), {"p", "q", "r"});
+  try {
+    readPose(map.required("p"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(e.where().column, 14);
+    EXPECT_EQ(e.key(), "xyz");
+    EXPECT_EQ(e.value(), "1e308");
+    EXPECT_NE(e.problem().find("workspace bound (at most 1000 m"), std::string::npos);
+  }
+  try {
+    readPose(map.required("q"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "rpy_deg");
+    EXPECT_EQ(e.value(), "361");
+    EXPECT_NE(e.problem().find("outside [-360, 360] degrees"), std::string::npos);
+  }
+  EXPECT_EQ(readPose(map.required("r")).xyz.x(), -1000);
 }
 
 }  // namespace

@@ -30,6 +30,15 @@ Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& rotation);
 /// The quaternion of URDF roll-pitch-yaw angles (radians).
 Eigen::Quaterniond quaternionFromRpy(const Eigen::Vector3d& rpy);
 
+/// The workspace bound, metres: the largest magnitude a file may give a coordinate, a size or a
+/// length (poses, shapes, URDF origins and geometry, recorded and planned positions). No
+/// manipulation workspace is a kilometre across; far beyond it (1e200 m) the bounding volumes of
+/// collision checking overflow and FCL's broad phase crashes, and region fitting never ends.
+inline constexpr double kWorkspaceBoundMetres = 1e3;
+
+/// The largest magnitude of an angle of a file's `rpy_deg`, degrees (one full turn).
+inline constexpr double kMaxRpyDegrees = 360;
+
 /// A pose as the files write it: position in metres, URDF rpy in degrees (FORMATS.md).
 struct Pose {
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();      ///< translation, metres

@@ -15,6 +15,8 @@
 /// - Rows are counted as lines of the file: the header is row 1. Cells may be padded with
 ///   spaces; a UTF-8 byte-order mark is skipped; the file may end with one newline.
 /// - `t` is in seconds, never empty, strictly increasing; at least kMinSamples rows.
+/// - The CSV is at most kMaxCsvBytes long. Pose positions (x, y, z) lie within the workspace
+///   bound (kWorkspaceBoundMetres, 1000 m per axis), as do the poses of the YAML's scene.
 /// - Quaternions are (qw, qx, qy, qz). One whose norm is not within kQuaternionNormTolerance of
 ///   1 is refused; the others are normalised. The four cells of a quaternion are empty together
 ///   or not at all.
@@ -36,6 +38,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -56,6 +59,11 @@ inline constexpr double kMaxGapSeconds = 0.25;
 
 /// Fewest rows a demonstration has.
 inline constexpr std::size_t kMinSamples = 2;
+
+/// The largest demonstration CSV read, bytes (256 MiB: over an hour of 60 channels at 100 Hz).
+/// A larger file is refused before it is read; a file without a size (a pipe) as soon as the
+/// bytes read pass this.
+inline constexpr std::uintmax_t kMaxCsvBytes = 256u << 20;
 
 /// A world pose at one time.
 struct PoseSample {
@@ -86,9 +94,11 @@ struct Demonstration {
 };
 
 /// Loads NAME.csv and NAME.yaml beside it (the same path with extension .yaml), as the file
-/// comment says. Throws InputError for every problem it lists, for an unreadable CSV, and for a
-/// missing or malformed YAML.
-Demonstration loadDemonstration(const std::filesystem::path& csv);
+/// comment says. Throws InputError for every problem it lists, for an unreadable CSV or one
+/// larger than `max_csv_bytes` (the error says what is allowed), and for a missing or malformed
+/// YAML.
+Demonstration loadDemonstration(const std::filesystem::path& csv,
+                                std::uintmax_t max_csv_bytes = kMaxCsvBytes);
 
 /// Writes `folder`/NAME.csv and `folder`/NAME.yaml (NAME = demo.name) and returns the CSV path.
 /// Every sample is written (filled gaps included, so `gaps` is not); numbers are exact; the

@@ -26,11 +26,11 @@ using Circle = EnclosingBall<2>;
 /// A ball in space.
 using Ball = EnclosingBall<3>;
 
-/// The smallest circle enclosing `points` (non-empty; throws UsageError otherwise). The result
-/// does not depend on rng beyond rounding.
+/// The smallest circle enclosing `points` (non-empty and finite; throws UsageError otherwise). The
+/// result does not depend on rng beyond rounding.
 Circle minimumEnclosingCircle(std::span<const Eigen::Vector2d> points, Rng& rng);
-/// The smallest ball enclosing `points` (non-empty; throws UsageError otherwise). The result
-/// does not depend on rng beyond rounding.
+/// The smallest ball enclosing `points` (non-empty and finite; throws UsageError otherwise). The
+/// result does not depend on rng beyond rounding.
 Ball minimumEnclosingBall(std::span<const Eigen::Vector3d> points, Rng& rng);
 
 /// As minimumEnclosingCircle, without allocating: shuffles `points` in place.

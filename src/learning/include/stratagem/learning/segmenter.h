@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -116,10 +117,17 @@ KeyframeScore scoreKeyframes(const std::vector<double>& detected, const std::vec
 /// a model that does not fit its feature options, InputError when the file cannot be written.
 void saveSegmenter(const SegmenterModel& model, const std::filesystem::path& file);
 
+/// The largest `context` a segmenter file may give (neighbours each side; the model has 6 * (2 *
+/// context + 1) features).
+inline constexpr int kMaxSegmenterContext = 100;
+/// The largest segmenter file read, bytes (16 MiB).
+inline constexpr std::uintmax_t kMaxSegmenterBytes = 16u << 20;
+
 /// Reads a `stratagem.segmenter/1` file. Throws InputError with the file and key for an
-/// unreadable file, invalid JSON, a wrong format, a missing, unknown or mistyped key, options
-/// out of range, feature names other than the options give, a length that differs from the
-/// names', or a scale that is not > 0.
+/// unreadable file or one larger than kMaxSegmenterBytes, invalid JSON (a number too large for a
+/// double included), a wrong format, a missing, unknown or mistyped key, a number that is not
+/// finite, options out of range (`context` in [0, kMaxSegmenterContext]), feature names other
+/// than the options give, a length that differs from the names', or a scale that is not > 0.
 SegmenterModel loadSegmenter(const std::filesystem::path& file);
 
 }  // namespace stratagem::learning

@@ -5,6 +5,8 @@
 /// threads; per-thread work buffers live in RobotData (kinematics.h).
 
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -90,6 +92,12 @@ struct Sensor {
   LinkId link = -1;  ///< the link whose frame is the sensor frame
 };
 
+/// The most links a URDF may have (the robots of data/ have 56 at most; collision set-up grows
+/// with the square of the links of one rigid body).
+inline constexpr std::size_t kMaxUrdfLinks = 1000;
+/// The largest URDF file read, bytes (64 MiB).
+inline constexpr std::uintmax_t kMaxUrdfBytes = 64u << 20;
+
 /// Options for loading a robot. A mesh `package://NAME/REST` resolves, in this order, to
 /// ROOT/REST for the setup's `packages` entry NAME, ROOT/REST for `packages[NAME]`, and
 /// FOLDER/NAME/REST for the first FOLDER of `package_paths` where that file exists. Other
@@ -118,7 +126,12 @@ class RobotModel {
   /// Loads a setup YAML (FORMATS.md "Robot setup") and the URDF it names. `start_deg` holds
   /// degrees for revolute and continuous joints and metres for prismatic ones; `name`
   /// defaults to the URDF's robot name. Throws InputError with file, line, key and value for
-  /// any problem in either file (URDF problems are located in the URDF).
+  /// any problem in either file (URDF problems are located in the URDF), among them: a URDF
+  /// larger than kMaxUrdfBytes or of more than kMaxUrdfLinks links; an origin or a mesh scale
+  /// that is not finite or lies beyond the workspace bound (kWorkspaceBoundMetres, 1000 m per
+  /// axis); a box size, radius or length that is not positive or exceeds that bound; a joint
+  /// axis, limit or mimic factor that is not finite; limits beyond +-1000 (rad or m); start
+  /// values that are not finite.
   static RobotModel load(const std::filesystem::path& setup, const LoadOptions& options = {});
   /// Loads a bare URDF (no groups, start at zero clamped into the limits).
   static RobotModel loadUrdf(const std::filesystem::path& urdf, const LoadOptions& options = {});

@@ -1,12 +1,22 @@
 #pragma once
 /// @file Strict loading and writing of strategy YAML files (FORMATS.md, "Strategy").
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
 #include "stratagem/strategy/strategy_graph.h"
 
 namespace stratagem::strategy {
+
+/// The most nodes a strategy may have, its sub-strategies inlined (expandHierarchy): its
+/// temporal network is then decided in about a second, where 10,000 nodes take 14 s and 2.4 GB.
+inline constexpr std::size_t kMaxStrategyNodes = 2000;
+/// The most arcs and conditional arcs a strategy may have, its sub-strategies inlined.
+inline constexpr std::size_t kMaxStrategyArcs = 20000;
+/// The deepest nesting of sub-strategies below the top strategy (a file including one that
+/// includes one ...).
+inline constexpr std::size_t kMaxSubStrategyDepth = 64;
 
 /// Loads a strategy file and, recursively, the sub-strategy files its arcs name (relative to the
 /// including file; a file included twice is loaded once and shared). `robot` and `scene` are
@@ -16,7 +26,11 @@ namespace stratagem::strategy {
 /// and radii, angles outside [0, 180], unknown quantities and region types, regions that do not
 /// fit their quantity, undefined or duplicate node ids, fewer than 2 nodes, missing or
 /// self-including sub-strategy files, and arcs that are not a DAG from start to target (see
-/// checkStructure). Node ids may not contain '/' or '#' (kept for generated ids).
+/// checkStructure). Node ids may not contain '/' or '#' (kept for generated ids). Bounded work
+/// on hostile files: sub-strategies nested deeper than kMaxSubStrategyDepth, more than
+/// kMaxStrategyNodes nodes or kMaxStrategyArcs arcs with the sub-strategies inlined (a file
+/// included many times counts each time), and files the YAML reader refuses (size, alias
+/// expansion: yaml_io::parseFile) throw InputError too.
 StrategyGraph loadStrategy(const std::filesystem::path& file);
 
 /// The strategy file text of `graph` (FORMATS.md "Strategy"), such that loading it gives the

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -35,15 +36,20 @@ struct Trajectory {
   Eigen::VectorXd at(double t) const;
 };
 
+/// The largest trajectory file read, bytes (256 MiB: hours of a planned path).
+inline constexpr std::uintmax_t kMaxTrajectoryBytes = 256u << 20;
+
 /// Parses a trajectory from JSON text for `robot`. Throws InputError at `file` with the JSON path
-/// as key ("points[3].t") for malformed JSON, a wrong or missing format, joint names that differ
-/// from robot.jointNames(), times that do not strictly increase, q of the wrong length, node
-/// times that are not numbers, and object poses without 3 finite xyz or 4 finite quat_wxyz of
-/// positive norm.
+/// as key ("points[3].t") for malformed JSON (a number too large for a double included), a wrong
+/// or missing format, joint names that differ from robot.jointNames(), times that do not strictly
+/// increase, q of the wrong length, times, q values and node times that are not finite numbers,
+/// and object poses without 3 finite xyz within the workspace bound (kWorkspaceBoundMetres,
+/// 1000 m) or 4 finite quat_wxyz of positive norm.
 Trajectory parseTrajectory(const std::string& text, const std::string& file,
                            const robot::RobotModel& robot);
 
-/// Reads and parses a trajectory file (parseTrajectory); InputError when it cannot be read.
+/// Reads and parses a trajectory file (parseTrajectory); InputError when it cannot be read or is
+/// larger than kMaxTrajectoryBytes.
 Trajectory loadTrajectory(const std::filesystem::path& file, const robot::RobotModel& robot);
 
 }  // namespace stratagem::validation

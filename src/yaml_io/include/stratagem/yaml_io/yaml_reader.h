@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -25,7 +27,14 @@ struct Document {
   YAML::Node root;               ///< the parsed content (never null)
 };
 
-/// Parses `file`; throws InputError for an unreadable or empty file or a YAML syntax error.
+/// The largest YAML file read, bytes (64 MiB; the files people write are kilobytes).
+inline constexpr std::uintmax_t kMaxYamlBytes = 64u << 20;
+/// The most nodes a YAML document may have with its aliases expanded (each `*name` counts the
+/// whole anchored node again): refuses alias bombs ("billion laughs") before any reader walks them.
+inline constexpr std::size_t kMaxYamlNodes = 1'000'000;
+
+/// Parses `file`; throws InputError for an unreadable or empty file, a YAML syntax error, a file
+/// larger than kMaxYamlBytes and a document of more than kMaxYamlNodes nodes, aliases expanded.
 /// `what` names the kind of file in messages ("strategy file", "scene file", ...).
 Document parseFile(const std::filesystem::path& file, std::string_view what);
 
@@ -98,8 +107,18 @@ void requireOrdered(const Field& field, const Interval<double>& i, const std::st
 TimeUnion readIntervals(const Field& field);
 /// Exactly 3 numbers.
 Eigen::Vector3d readVector3(const Field& field);
-/// {xyz: [3], rpy_deg: [3]}, either optional.
+/// {xyz: [3], rpy_deg: [3]}, either optional: every coordinate within the workspace bound
+/// (|x| <= kWorkspaceBoundMetres = 1000 m) and every angle within +-kMaxRpyDegrees (360); a
+/// value beyond either (or infinite) throws InputError at that value.
 Pose readPose(const Field& field);
+/// A coordinate in metres within the workspace bound (|v| <= kWorkspaceBoundMetres).
+double readCoordinate(const Field& field);
+/// Whether `path` is a regular file; false, never an exception, for a path the system refuses
+/// (a name too long, a loop of links): every loader asks this of paths taken from files.
+bool isRegularFile(const std::filesystem::path& path) noexcept;
+/// Whether `path` is a directory; false, never an exception, for a path the system refuses.
+bool isDirectory(const std::filesystem::path& path) noexcept;
+
 /// A path string, resolved against the document's folder when relative.
 std::filesystem::path readPath(const Field& field);
 
