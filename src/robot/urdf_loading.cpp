@@ -302,22 +302,37 @@ class TreeReader {
   }
 
  private:
-  void addLink(const urdf::Link& link, JointId parent_joint) {
-    const LinkId id = static_cast<LinkId>(out_.links().size());
-    Link& added = out_.links().emplace_back();
-    added.name = link.name;
-    added.parent_joint = parent_joint;
-    for (std::size_t i = 0; i < link.collision_array.size(); ++i) {
-      added.collisions.push_back(
-          toShape(*link.collision_array[i], meshes_, text_.collision(link.name, i), link.name));
-    }
-    std::vector<urdf::JointSharedPtr> children = link.child_joints;
-    std::sort(children.begin(), children.end(),
-              [&](const auto& a, const auto& b) { return rank(a->name) < rank(b->name); });
-    for (const urdf::JointSharedPtr& joint : children) {
+  /// Adds the link and everything below it, depth first, children in the file's order of their
+  /// joints (without recursion: a chain of a thousand links must not exhaust the stack).
+  void addLink(const urdf::Link& root, JointId root_joint) {
+    struct Pending {
+      urdf::JointSharedPtr joint;  ///< the joint into the link to add
+      LinkId parent;               ///< the joint's parent link
+    };
+    std::vector<Pending> stack;
+    const auto add = [&](const urdf::Link& link, JointId parent_joint) {
+      const LinkId id = static_cast<LinkId>(out_.links().size());
+      Link& added = out_.links().emplace_back();
+      added.name = link.name;
+      added.parent_joint = parent_joint;
+      for (std::size_t i = 0; i < link.collision_array.size(); ++i) {
+        added.collisions.push_back(
+            toShape(*link.collision_array[i], meshes_, text_.collision(link.name, i), link.name));
+      }
+      std::vector<urdf::JointSharedPtr> children = link.child_joints;
+      std::sort(children.begin(), children.end(),
+                [&](const auto& a, const auto& b) { return rank(a->name) < rank(b->name); });
+      for (auto child = children.rbegin(); child != children.rend(); ++child) {
+        stack.push_back({*child, id});
+      }
+    };
+    add(root, root_joint);
+    while (!stack.empty()) {
+      const Pending next = stack.back();
+      stack.pop_back();
       const JointId joint_id = static_cast<JointId>(out_.joints().size());
-      out_.joints().push_back(toJoint(*joint, id));
-      addLink(*urdf_.getLink(joint->child_link_name), joint_id);
+      out_.joints().push_back(toJoint(*next.joint, next.parent));
+      add(*urdf_.getLink(next.joint->child_link_name), joint_id);
     }
   }
 

@@ -170,15 +170,17 @@ TEST(StrategyLearningTest, ANodeKeepsAChangeItsArcMakesThoughTheRegionIsWide) {
   const Demos demos = pourDemos(2);
   LearningOptions options;
   options.max_workspace_ratio = 1e-12;
-  const auto tilt_of = [&](const LearningOptions& o) {
-    return find(learnStrategy(demos.demos, demos.keyframes, o).strategy.nodes[3].constraints,
-                "Bottle", Quantity::kAxisZ);
+  const auto tilt_of = [&](const LearningOptions& o) -> std::optional<strategy::DomainConstraint> {
+    const LearnedStrategy learned = learnStrategy(demos.demos, demos.keyframes, o);
+    const auto* found = find(learned.strategy.nodes[3].constraints, "Bottle", Quantity::kAxisZ);
+    if (found == nullptr) return std::nullopt;
+    return *found;  // a copy: the learned strategy dies here
   };
-  const auto* tilt = tilt_of(options);
-  ASSERT_NE(tilt, nullptr);
+  const auto tilt = tilt_of(options);
+  ASSERT_TRUE(tilt.has_value());
   EXPECT_EQ(outside(*tilt, {Eigen::VectorXd(Eigen::Vector3d::UnitZ())}), 1);
   options.max_change_ratio = 0;
-  EXPECT_EQ(tilt_of(options), nullptr);
+  EXPECT_FALSE(tilt_of(options).has_value());
 }
 
 TEST(StrategyLearningTest, TheStrategyRoundTripsThroughTheReader) {
