@@ -77,7 +77,8 @@ TEST(RegionMarginTest, NarrowsCapsRingsRoundRegionsAboutTheirCentreAndNodeBoxes)
             graph.nodes[1].constraints[0].region);
   strategy::StrategyGraph node_cylinder = graph;  // a node's cylinder: its height too
   node_cylinder.nodes[1].constraints.push_back(graph.arcs[0].constraints[1]);
-  const auto& held = withRegionMargin(node_cylinder, 0.1).nodes[1].constraints.back().region;
+  const strategy::Region held =
+      withRegionMargin(node_cylinder, 0.1).nodes[1].constraints.back().region;
   EXPECT_DOUBLE_EQ(held.radius.hi, 0.027);
   EXPECT_DOUBLE_EQ(held.z.lo, 0.048);
   EXPECT_DOUBLE_EQ(held.z.hi, 0.272);
