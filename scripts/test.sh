@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite (ctest).
-#   scripts/test.sh                    Release build in build/, every test
-#   scripts/test.sh --sanitize         AddressSanitizer + UndefinedBehaviorSanitizer build in
-#                                      build-asan/, every test (the run before each release)
-#   scripts/test.sh --sanitize-loaders the same sanitizers on the file loaders' and the temporal
-#                                      solver's tests only (what CI adds, to stay within time)
+#   scripts/test.sh                    Release build in build/, every test, then the file loaders'
+#                                      and the temporal solver's tests under AddressSanitizer and
+#                                      UndefinedBehaviorSanitizer (README's command; what CI runs)
+#   scripts/test.sh --sanitize         both sanitizers on every test, in build-asan/ (the run
+#                                      before each release: too long for CI)
+#   scripts/test.sh --sanitize-loaders the sanitized part of the default run alone
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -24,20 +25,25 @@ sanitized() {  # $@: the test targets to build (all when none)
 sanitizer_env=(ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
                UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
 
+sanitized_loaders() {
+  sanitized yaml_io_tests temporal_tests strategy_tests
+  for suite in yaml_io temporal strategy; do
+    env "${sanitizer_env[@]}" "build-asan/tests/$suite/${suite}_tests" --gtest_brief=1
+  done
+}
+
 case "${1:-}" in
   --sanitize)
     sanitized
     env "${sanitizer_env[@]}" ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
     ;;
   --sanitize-loaders)
-    sanitized yaml_io_tests temporal_tests strategy_tests
-    for suite in yaml_io temporal strategy; do
-      env "${sanitizer_env[@]}" "build-asan/tests/$suite/${suite}_tests" --gtest_brief=1
-    done
+    sanitized_loaders
     ;;
   "")
     scripts/build.sh
     ctest --test-dir build --output-on-failure -j "$(nproc)"
+    sanitized_loaders
     ;;
   *)
     echo "usage: scripts/test.sh [--sanitize | --sanitize-loaders]" >&2

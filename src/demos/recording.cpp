@@ -74,7 +74,8 @@ std::vector<const robot::Scene*> worldScenes(const robot::Scene& scene,
 learning::Demonstration recordDemonstration(const robot::RobotModel& robot,
                                             const robot::Scene& scene, const HumanMotion& motion,
                                             const NoiseOptions& noise, const std::string& name,
-                                            Rng& rng, const std::vector<planning::PlanWorld>& worlds) {
+                                            Rng& rng,
+                                            const std::vector<planning::PlanWorld>& worlds) {
   if (motion.times.size() < 2 || motion.configurations.size() != motion.times.size())
     throw UsageError("recordDemonstration: a motion needs two samples or more, one per time");
   checkNoiseOptions(noise);
@@ -91,7 +92,8 @@ learning::Demonstration recordDemonstration(const robot::RobotModel& robot,
     for (const auto& object : world->objects)
       object_frames.back().push_back(robot::objectFrame(robot, object));
   }
-  for (const auto& world : worlds) world_begins.push_back(motion.node_times.at(world.segment.start().id));
+  for (const auto& world : worlds)
+    world_begins.push_back(motion.node_times.at(world.segment.start().id));
   std::vector<const robot::Manipulator*> tcps;
   for (const auto& m : robot.manipulators())
     if (isChannelName(m.name, 'H')) tcps.push_back(&m);

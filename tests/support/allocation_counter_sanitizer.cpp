@@ -6,8 +6,9 @@
 #include <sanitizer/allocator_interface.h>
 #else  // GCC 12 ships no such header; its libasan has the function all the same
 #include <cstddef>
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 #endif
 
 #include <atomic>
