@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <set>
 
 #include "stratagem/core/error.h"
@@ -171,9 +172,10 @@ robot::Scene afterGrasps(const robot::RobotModel& robot, robot::Scene scene,
 constexpr std::uint64_t kFirstAttemptIterations = 500;
 
 /// The termination of one attempt: twice an equal share of the time that remains, at most
-/// `iterations` iterations (0: no cap), and the outer condition's cancel flag.
+/// `iterations` iterations (0: no cap) and what the outer cap leaves after `used`, and the
+/// outer condition's cancel flag.
 Termination attemptTermination(const Termination& outer, int segments_left,
-                               std::uint64_t iterations) {
+                               std::uint64_t iterations, std::uint64_t used) {
   const double remaining = outer.budgetSeconds() - outer.elapsedSeconds();
   Termination attempt;
   if (std::isfinite(remaining)) {
@@ -181,7 +183,9 @@ Termination attemptTermination(const Termination& outer, int segments_left,
         Termination::timeBudget(std::max(0.0, std::min(remaining, 2 * remaining / segments_left)));
   }
   attempt = attempt.withCancelFlag(outer.cancelFlag());
-  return iterations > 0 ? attempt.withIterationCap(iterations) : attempt;
+  const std::uint64_t left = outer.maxIterations() - std::min(used, outer.maxIterations());
+  const std::uint64_t cap = iterations > 0 ? std::min(iterations, left) : left;
+  return cap < std::numeric_limits<std::uint64_t>::max() ? attempt.withIterationCap(cap) : attempt;
 }
 
 /// Appends a segment's plan (its first configuration is the previous one's last).
@@ -253,7 +257,7 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
     const int doublings = std::min(attempts[i] + returns[i], 40);
     const std::uint64_t iterations = i == 0 ? 0 : kFirstAttemptIterations << doublings;
     last = makePlanner(options.planner, problem)
-               ->solve(attemptTermination(termination, count - i, iterations));
+               ->solve(attemptTermination(termination, count - i, iterations, stats.iterations));
     stats += last.stats;
     ++attempts[i];
     if (last.solved()) {

@@ -26,7 +26,7 @@ SolvedPlan solve(const PlanningData& data, std::uint64_t seed) {
   StrategyPlanOptions options;
   options.parameters.seed = seed;
   SolvedPlan solved{planStrategy(data.robot, data.scene, data.expanded, data.start, options,
-                                 Termination::timeBudget(20)),
+                                 Termination::iterationCap(1'000'000)),
                     {}};
   if (solved.plan.solved()) {
     solved.path = toTimedPath(solved.plan);

@@ -14,13 +14,20 @@ namespace {
 using test::passesValidator;
 using test::PlanningData;
 
+/// Iterations enough for the tests' plans, whatever the machine's speed.
+constexpr std::uint64_t kIterationCap = 1'000'000;
+
 Plan planWith(const PlanningData& data, const std::string& planner, std::uint64_t seed,
-              double budget_s = 20) {
+              const Termination& termination) {
   StrategyPlanOptions options;
   options.planner = planner;
   options.parameters.seed = seed;
-  return planStrategy(data.robot, data.scene, data.expanded, data.start, options,
-                      Termination::timeBudget(budget_s));
+  return planStrategy(data.robot, data.scene, data.expanded, data.start, options, termination);
+}
+
+Plan planWith(const PlanningData& data, const std::string& planner, std::uint64_t seed,
+              double budget_s = 20) {
+  return planWith(data, planner, seed, Termination::timeBudget(budget_s));
 }
 
 /// Plans, then checks the raw path and the shortened, timed one with the validator.
@@ -94,9 +101,11 @@ TEST(TdcspRrtTest, SameSeedSamePlan) {
 TEST(TdcspRrtTest, SameSeedSamePlanWhereWaitsRepeatConfigurations) {
   // Waits give equally near tree nodes: the nearest-neighbour choice among them must not
   // depend on anything but the seed.
+  // An iteration cap, not seconds: the same plan however slow the build (sanitizers) or busy
+  // the machine.
   const PlanningData data("tests/data/planning/parallel.yaml");
-  const Plan a = planWith(data, "tdcsp-birrt", 3, 30);
-  const Plan b = planWith(data, "tdcsp-birrt", 3, 30);
+  const Plan a = planWith(data, "tdcsp-birrt", 3, Termination::iterationCap(kIterationCap));
+  const Plan b = planWith(data, "tdcsp-birrt", 3, Termination::iterationCap(kIterationCap));
   ASSERT_TRUE(a.solved() && b.solved());
   EXPECT_EQ(a.stats.iterations, b.stats.iterations);
   EXPECT_EQ(a.configurations, b.configurations);

@@ -43,6 +43,8 @@ class Termination {
   double elapsedSeconds() const;
   /// The time budget in seconds (infinity when none).
   double budgetSeconds() const { return budget_s_; }
+  /// The iteration cap (the largest std::uint64_t when none).
+  std::uint64_t maxIterations() const { return max_iterations_; }
   /// The cancel flag (nullptr when none), for the conditions of the parts of a long call.
   const std::atomic<bool>* cancelFlag() const { return cancel_; }
 
