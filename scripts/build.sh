@@ -4,5 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 werror=OFF
 [[ -n ${CI:-} ]] && werror=ON
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTRATAGEM_WERROR="$werror" >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSTRATAGEM_WERROR="$werror" \
+  -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
 cmake --build build -j "$(nproc)"

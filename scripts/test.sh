@@ -13,7 +13,7 @@ scripts/install-deps.sh
 sanitized() {  # $@: the test targets to build (all when none)
   local flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
-    -DSTRATAGEM_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="$flags" \
+    -DSTRATAGEM_BUILD_BENCH=OFF -DSTRATAGEM_PYTHON=OFF -DCMAKE_CXX_FLAGS="$flags" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
   if (($# > 0)); then
     cmake --build build-asan -j "$(nproc)" --target "$@"

@@ -12,6 +12,7 @@
 
 #include "cli_output.h"
 #include "commands.h"
+#include "stratagem/api/data_directory.h"
 #include "stratagem/core/error.h"
 #include "stratagem/core/file_output.h"
 #include "stratagem/experiments/bench_report.h"
@@ -107,7 +108,9 @@ class RunLog {
 int runBench(const BenchCommandOptions& options) {
   experiments::BenchOptions runner = runnerOptions(options);
   const experiments::Suite suite = experiments::selectExperiments(
-      experiments::loadSuite(options.suite), options.experiments, options.planners);
+      experiments::loadSuite(options.suite.empty() ? api::dataDirectory() / "experiments.yaml"
+                                                   : options.suite),
+      options.experiments, options.planners);
   const std::optional<std::filesystem::path> json = options.resume ? options.resume : options.json;
   std::optional<RunLog> log;
   if (json) {

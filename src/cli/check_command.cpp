@@ -6,11 +6,8 @@
 
 #include "cli_output.h"
 #include "commands.h"
+#include "stratagem/api/pipelines.h"
 #include "stratagem/core/error.h"
-#include "stratagem/robot/robot_model.h"
-#include "stratagem/robot/scene.h"
-#include "stratagem/strategy/hierarchy.h"
-#include "stratagem/strategy/strategy_io.h"
 #include "stratagem/validation/trajectory.h"
 #include "stratagem/validation/validator.h"
 
@@ -51,12 +48,11 @@ void printText(const ValidationReport& report) {
 }  // namespace
 
 int runCheck(const CheckOptions& options) {
-  const StrategyFiles files =
-      loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
+  const api::Problem files =
+      api::loadProblem(options.strategy, options.robot, options.scene, options.package_paths);
   const validation::Trajectory trajectory =
       validation::loadTrajectory(options.trajectory, files.robot);
-  const ValidationReport report =
-      validation::validate(files.expanded, files.robot, files.scene, trajectory);
+  const ValidationReport report = api::checkTrajectory(files, trajectory);
   if (options.json)
     std::cout << reportJson(report).dump() << "\n";
   else

@@ -11,8 +11,6 @@
 
 #include "commands.h"
 #include "stratagem/core/error.h"
-#include "stratagem/strategy/hierarchy.h"
-#include "stratagem/strategy/strategy_io.h"
 
 namespace stratagem::cli {
 
@@ -29,34 +27,6 @@ int guarded(const std::function<int()>& command) {
     std::cerr << "internal error: " << e.what() << " (please report this)\n";
     return 3;
   }
-}
-
-namespace {
-
-/// The option's path, else the strategy's default; InputError when neither is given.
-std::filesystem::path chosenFile(const std::optional<std::filesystem::path>& option,
-                                 const std::filesystem::path& fallback, const std::string& what,
-                                 const std::filesystem::path& strategy) {
-  if (option) return *option;
-  if (fallback.empty()) {
-    throw InputError({strategy.string()}, "the strategy names no " + what + ": give --" + what,
-                     what);
-  }
-  return fallback;
-}
-
-}  // namespace
-
-StrategyFiles loadStrategyFiles(const std::filesystem::path& strategy,
-                                const std::optional<std::filesystem::path>& robot,
-                                const std::optional<std::filesystem::path>& scene,
-                                const std::vector<std::filesystem::path>& package_paths) {
-  strategy::StrategyGraph loaded = strategy::loadStrategy(strategy);
-  strategy::StrategyGraph expanded = strategy::expandHierarchy(loaded);
-  auto model =
-      robot::RobotModel::load(chosenFile(robot, loaded.robot, "robot", strategy), {package_paths});
-  auto world = robot::loadScene(chosenFile(scene, loaded.scene, "scene", strategy));
-  return {std::move(loaded), std::move(expanded), std::move(model), std::move(world)};
 }
 
 void checkAsInput(const std::function<void()>& check, const std::string& key) {

@@ -4,14 +4,9 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include "stratagem/core/interval_union.h"
-#include "stratagem/robot/robot_model.h"
-#include "stratagem/robot/scene.h"
-#include "stratagem/strategy/strategy_graph.h"
 
 namespace stratagem::cli {
 
@@ -37,21 +32,6 @@ class InterruptGuard {
 /// Runs a subcommand, turning bad input (InputError, files that cannot be read) into a
 /// message on stderr and exit code 2, and anything unexpected into exit code 3.
 int guarded(const std::function<int()>& command);
-
-/// A strategy with the robot and scene it is planned or checked for.
-struct StrategyFiles {
-  strategy::StrategyGraph loaded;    ///< as written
-  strategy::StrategyGraph expanded;  ///< sub-strategies inlined
-  robot::RobotModel robot;           ///< --robot, else the strategy's
-  robot::Scene scene;                ///< --scene, else the strategy's
-};
-
-/// Loads a strategy, expands it, and loads the robot and scene given (or the strategy's
-/// defaults; InputError at the strategy file when it names none).
-StrategyFiles loadStrategyFiles(const std::filesystem::path& strategy,
-                                const std::optional<std::filesystem::path>& robot,
-                                const std::optional<std::filesystem::path>& scene,
-                                const std::vector<std::filesystem::path>& package_paths);
 
 /// Runs a library's check of options (one that throws UsageError), turning its complaint into
 /// bad input named `key` (InputError, exit 2): options out of range on the command line are

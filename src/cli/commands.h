@@ -102,7 +102,7 @@ int runPlan(const PlanOptions& options);
 
 /// Options of `stratagem bench`.
 struct BenchCommandOptions {
-  std::filesystem::path suite;                ///< the suite YAML (data/experiments.yaml)
+  std::filesystem::path suite;  ///< the suite YAML; empty: the shipped data/experiments.yaml
   std::vector<std::string> experiments;       ///< ids to run; all when empty
   std::vector<std::string> planners;          ///< planners to run; all when empty
   int runs = 10;                              ///< seeds 1..runs per experiment and planner

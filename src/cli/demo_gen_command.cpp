@@ -8,6 +8,7 @@
 
 #include "cli_output.h"
 #include "commands.h"
+#include "stratagem/api/pipelines.h"
 #include "stratagem/core/error.h"
 #include "stratagem/demos/demo_generator.h"
 #include "stratagem/learning/demonstration.h"
@@ -27,23 +28,6 @@ struct DemoGenCommandOptions {
   bool resume = false;  ///< keep the demonstrations whose files are there, make the others
 };
 
-/// What demo-gen made, for its summary line.
-struct Made {
-  int written = 0;            ///< demonstrations made and written now
-  int kept = 0;               ///< found from an earlier run (--resume)
-  int missing = 0;            ///< could not be planned
-  double seconds = 0;         ///< of motion, over the written ones
-  std::size_t samples = 0;    ///< over the written ones
-  std::size_t keyframes = 0;  ///< of the last written one
-};
-
-/// Whether both files of demonstration `stem` are in `folder` (written whole: renamed into
-/// place).
-bool bothFilesThere(const std::filesystem::path& folder, const std::string& stem) {
-  return std::filesystem::is_regular_file(folder / (stem + ".csv")) &&
-         std::filesystem::is_regular_file(folder / (stem + ".yaml"));
-}
-
 /// The one-line progress display on a terminal (stderr); a line per demonstration otherwise.
 void showProgress(const demos::DemoProgress& p) {
   const std::string text = fmt::format("demonstration {}/{} (attempt {}) {:.1f} s", p.demo + 1,
@@ -60,65 +44,39 @@ void checkOptions(const DemoGenCommandOptions& options) {
 
 int runDemoGen(DemoGenCommandOptions options) {
   checkOptions(options);
-  const StrategyFiles files =
-      loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
-  options.generator.name = options.name.value_or(files.loaded.name);
+  const api::Problem problem =
+      api::loadProblem(options.strategy, options.robot, options.scene, options.package_paths);
+  options.generator.name = options.name.value_or(problem.loaded.name);
   if (options.generator.name.empty()) options.generator.name = "demo";
-  std::error_code error;
-  std::filesystem::create_directories(options.output, error);
-  if (error) throw InputError({options.output.string()}, "cannot create the output folder");
-
   const InterruptGuard guard;
   options.generator.cancel = guard.flag();
   const auto began = std::chrono::steady_clock::now();
-  const auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  };
-  const demos::DemoGenOptions& g = options.generator;
-  Made made;
-  for (int index = 0; index < g.count && !guard.interrupted(); ++index) {
-    if (options.resume && bothFilesThere(options.output, demos::demoName(g.name, index, g.count))) {
-      ++made.kept;
-      continue;
-    }
-    const auto demo = demos::generateDemonstration(files.robot, files.scene, files.expanded, g,
-                                                   index, [&](demos::DemoProgress p) {
-                                                     p.elapsed_s = elapsed();
-                                                     showProgress(p);
-                                                   });
-    if (guard.interrupted()) break;  // abandoned midway
-    if (!demo) {
-      ++made.missing;
-      continue;
-    }
-    learning::writeDemonstration(options.output, demo->demo);
-    ++made.written;
-    made.seconds += demo->demo.times.back();
-    made.samples += demo->demo.times.size();
-    made.keyframes = demo->demo.keyframes->size();
-  }
+  const api::DemoBatch made = api::makeDemonstrations(problem, options.generator, options.output,
+                                                      options.resume, showProgress);
   clearProgressLine();
+  const int written = static_cast<int>(made.written.size());
   const std::string kept =
       made.kept > 0 ? fmt::format(" ({} kept from an earlier run)", made.kept) : "";
-  if (guard.interrupted()) {
+  if (made.interrupted) {
     std::cout << fmt::format(
-        "interrupted: {} demonstration(s) written{}; the others are made with --resume\n",
-        made.written, kept);
+        "interrupted: {} demonstration(s) written{}; the others are made with --resume\n", written,
+        kept);
     return kExitInterrupted;
   }
-  if (made.written + made.kept == 0) {
+  if (written + made.kept == 0) {
     std::cout << fmt::format("no demonstration of {} could be planned ({} attempts each)\n",
-                             files.loaded.name, g.attempts);
+                             problem.loaded.name, options.generator.attempts);
     return kExitNegative;
   }
   const std::string average =
-      made.written > 0
-          ? fmt::format(": {:.1f} s of motion on average, {} samples, {} keyframes each",
-                        made.seconds / made.written, made.samples, made.keyframes)
-          : "";
+      written > 0 ? fmt::format(": {:.1f} s of motion on average, {} samples, {} keyframes each",
+                                made.motion_seconds / written, made.samples, made.keyframes)
+                  : "";
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   std::cout << fmt::format(
-      "{} demonstration(s) of {} in {:.1f} s -> {}/{}_*.csv (+ .yaml){}{}{}\n", made.written,
-      files.loaded.name, elapsed(), options.output.string(), g.name, average, kept,
+      "{} demonstration(s) of {} in {:.1f} s -> {}/{}_*.csv (+ .yaml){}{}{}\n", written,
+      problem.loaded.name, seconds, options.output.string(), options.generator.name, average, kept,
       made.missing > 0 ? fmt::format("; {} could not be planned", made.missing) : "");
   return kExitOk;
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "stratagem/api/pipelines.h"
 #include "stratagem/core/error.h"
 #include "stratagem/core/file_output.h"
 #include "stratagem/learning/alignment.h"
@@ -29,45 +30,8 @@ struct LearnOptions {
   std::vector<std::filesystem::path> demos;     ///< the demonstrations' CSV files
   std::filesystem::path output;                 ///< the strategy YAML to write
   std::optional<std::filesystem::path> report;  ///< the learning report JSON to write
-  std::filesystem::path segmenter = STRATAGEM_DATA_DIR "/models/segmenter.json";  ///< model
-  bool true_keyframes = false;         ///< use the demonstrations' own keyframes, not the segmenter
-  learning::LearningOptions learning;  ///< padding, thresholds, robot and scene defaults
-  learning::AlignmentOptions alignment;  ///< how the segmenter's keyframes are aligned
+  api::LearnRequest request;  ///< segmenter (the shipped one when unset), keyframes, learning
 };
-
-/// The true keyframes of a demonstration as a chain: its first and last times added when the
-/// YAML leaves them out. InputError at the YAML when it has none.
-std::vector<double> trueChain(const learning::Demonstration& demo,
-                              const std::filesystem::path& csv) {
-  if (!demo.keyframes) {
-    std::filesystem::path yaml = csv;
-    yaml.replace_extension(".yaml");
-    throw InputError({yaml.string()}, "--true-keyframes needs the demonstration's keyframes",
-                     "keyframes");
-  }
-  constexpr double kSame = 1e-6;
-  std::vector<double> chain = *demo.keyframes;
-  if (chain.empty() || chain.front() - demo.times.front() > kSame) {
-    chain.insert(chain.begin(), demo.times.front());
-  }
-  chain.front() = demo.times.front();
-  if (demo.times.back() - chain.back() > kSame) chain.push_back(demo.times.back());
-  chain.back() = demo.times.back();
-  return chain;
-}
-
-std::vector<std::vector<double>> keyframesOf(const std::vector<learning::Demonstration>& demos,
-                                             const LearnOptions& options) {
-  if (options.true_keyframes) {
-    std::vector<std::vector<double>> keyframes;
-    for (std::size_t d = 0; d < demos.size(); ++d) {
-      keyframes.push_back(trueChain(demos[d], options.demos[d]));
-    }
-    return keyframes;
-  }
-  const learning::SegmenterModel model = learning::loadSegmenter(options.segmenter);
-  return learning::alignDemonstrations(model, demos, options.alignment).keyframes;
-}
 
 void printSummary(const learning::LearnedStrategy& learned) {
   const auto& graph = learned.strategy;
@@ -85,27 +49,15 @@ void printSummary(const learning::LearnedStrategy& learned) {
   }
 }
 
-int runLearn(LearnOptions options) {
+int runLearn(const LearnOptions& options) {
   const auto begin = std::chrono::steady_clock::now();
   std::vector<learning::Demonstration> demos;
   for (const std::filesystem::path& csv : options.demos) {
     demos.push_back(learning::loadDemonstration(csv));
   }
   std::cerr << fmt::format("learning from {} demonstrations ({})...\n", demos.size(),
-                           options.true_keyframes ? "true keyframes" : "segmenter");
-  const std::vector<std::vector<double>> keyframes = keyframesOf(demos, options);
-  // Defaults written relative to the strategy's folder by the writer: make them absolute first.
-  if (!options.learning.robot.empty()) {
-    options.learning.robot = std::filesystem::absolute(options.learning.robot);
-  }
-  if (!options.learning.scene.empty()) {
-    options.learning.scene = std::filesystem::absolute(options.learning.scene);
-    // Frames only on what the scene it will be planned in has.
-    options.learning.target_frames =
-        learning::targetFrames(robot::loadScene(options.learning.scene));
-  }
-  const learning::LearnedStrategy learned =
-      learning::learnStrategy(demos, keyframes, options.learning);
+                           options.request.true_keyframes ? "true keyframes" : "segmenter");
+  const learning::LearnedStrategy learned = api::learnStrategy(demos, options.request);
   strategy::writeStrategy(options.output, learned.strategy);
   if (options.report)
     writeFileAtomically(*options.report, learning::learnReportJson(learned.report));
@@ -134,33 +86,35 @@ RegisteredCommand addLearn(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", options->output, "Strategy YAML to write")->required();
   cmd->add_option("--report", options->report, "Learning report JSON to write");
-  cmd->add_option("--segmenter", options->segmenter, "Keyframe model JSON")
-      ->check(CLI::ExistingFile)
-      ->capture_default_str();
-  cmd->add_flag("--true-keyframes", options->true_keyframes,
+  cmd->add_option("--segmenter", options->request.segmenter,
+                  "Keyframe model JSON (default: the shipped data/models/segmenter.json)")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--true-keyframes", options->request.true_keyframes,
                 "Use the demonstrations' true keyframes instead of the segmenter");
-  addLearningChoices(cmd, options->learning, options->alignment);
-  cmd->add_option("--robot", options->learning.robot, "Robot setup written as the default");
-  cmd->add_option("--scene", options->learning.scene,
+  addLearningChoices(cmd, options->request.learning, options->request.alignment);
+  cmd->add_option("--robot", options->request.learning.robot, "Robot setup written as the default");
+  cmd->add_option("--scene", options->request.learning.scene,
                   "Scene written as the default; constraints are then only in the frames of its "
                   "objects and features (the scene the strategy will be planned in)");
-  cmd->add_option("--name", options->learning.strategy_name, "Strategy name")
+  cmd->add_option("--name", options->request.learning.strategy_name, "Strategy name")
       ->capture_default_str();
-  cmd->add_option("--max-per-arc", options->learning.max_per_arc, "Constraints kept per arc")
+  cmd->add_option("--max-per-arc", options->request.learning.max_per_arc,
+                  "Constraints kept per arc")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--max-per-node", options->learning.max_per_node, "Constraints kept per node")
+  cmd->add_option("--max-per-node", options->request.learning.max_per_node,
+                  "Constraints kept per node")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--padding", options->learning.padding,
+  cmd->add_option("--padding", options->request.learning.padding,
                   "Added to every region's outer bounds (m, m/s, N, rad)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--max-workspace-ratio", options->learning.max_workspace_ratio,
+  cmd->add_option("--max-workspace-ratio", options->request.learning.max_workspace_ratio,
                   "Largest volume / reference volume of an informative region")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--max-sweep-ratio", options->learning.max_sweep_ratio,
+  cmd->add_option("--max-sweep-ratio", options->request.learning.max_sweep_ratio,
                   "Largest volume / whole-demonstration volume of an informative region")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

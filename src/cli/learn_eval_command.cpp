@@ -12,6 +12,8 @@
 
 #include "cli_output.h"
 #include "commands.h"
+#include "stratagem/api/data_directory.h"
+#include "stratagem/api/problem.h"
 #include "stratagem/core/error.h"
 #include "stratagem/core/file_output.h"
 #include "stratagem/demos/learn_eval.h"
@@ -30,8 +32,7 @@ struct LearnEvalCommandOptions {
   std::optional<std::filesystem::path> scene;
   std::optional<std::filesystem::path> plan_scene;
   std::vector<std::filesystem::path> package_paths;
-  std::filesystem::path segmenter =
-      std::filesystem::path(STRATAGEM_DATA_DIR) / "models" / "segmenter.json";
+  std::optional<std::filesystem::path> segmenter;  ///< the shipped one when unset
   std::optional<std::filesystem::path> json;
   demos::LearnEvalOptions eval;
   std::vector<std::uint64_t> seeds;  ///< --seeds: one evaluation per seed (empty: --seed's)
@@ -200,7 +201,7 @@ void writeJson(const Json& json, const std::filesystem::path& path) {
   writeFileAtomically(path, json.dump(2) + "\n");
 }
 
-robot::Scene planSceneOf(const LearnEvalCommandOptions& options, const StrategyFiles& files) {
+robot::Scene planSceneOf(const LearnEvalCommandOptions& options, const api::Problem& files) {
   if (!options.plan_scene && files.loaded.scene.empty())
     throw InputError({options.strategy.string()}, "the strategy names no scene to plan in",
                      "--plan-scene");
@@ -211,10 +212,11 @@ robot::Scene planSceneOf(const LearnEvalCommandOptions& options, const StrategyF
 
 int runLearnEval(const LearnEvalCommandOptions& options) {
   checkOptions(options);
-  const StrategyFiles files =
-      loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
+  const api::Problem files =
+      api::loadProblem(options.strategy, options.robot, options.scene, options.package_paths);
   const robot::Scene plan_scene = planSceneOf(options, files);
-  const learning::SegmenterModel segmenter = learning::loadSegmenter(options.segmenter);
+  const learning::SegmenterModel segmenter =
+      learning::loadSegmenter(options.segmenter.value_or(api::defaultSegmenter()));
   const std::string& name = files.loaded.name;
   if (options.seeds.empty()) {
     const demos::LearnEvalResult result =
@@ -296,7 +298,8 @@ RegisteredCommand addLearnEval(CLI::App& app) {
                   "Monte Carlo samples per allowance (allow column)")
       ->capture_default_str();
   cmd->add_option("--planner", e.planner, "Planner of the new scenes")->capture_default_str();
-  cmd->add_option("--segmenter", options->segmenter, "Segmenter model JSON")->capture_default_str();
+  cmd->add_option("--segmenter", options->segmenter,
+                  "Segmenter model JSON (default: the shipped data/models/segmenter.json)");
   cmd->add_flag("--true-keyframes", e.true_keyframes,
                 "Learn from the true keyframes (bypass the segmenter: constraint learning alone)");
   addLearningChoices(cmd, e.learning, e.alignment);

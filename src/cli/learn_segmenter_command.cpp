@@ -37,35 +37,6 @@ learning::Demonstration labelledDemonstration(const std::filesystem::path& csv) 
   return demo;
 }
 
-/// The inner keyframes (the first and last times are always nodes and are not scored).
-std::vector<double> inner(const std::vector<double>& keyframes) {
-  if (keyframes.size() < 2) return {};
-  return {keyframes.begin() + 1, keyframes.end() - 1};
-}
-
-/// Detection scored over all inner keyframes of `demos` together.
-learning::KeyframeScore score(const learning::SegmenterModel& model,
-                              const std::vector<learning::Demonstration>& demos,
-                              const LearnSegmenterOptions& options) {
-  int matched = 0;
-  std::size_t detected = 0, truth = 0;
-  for (const learning::Demonstration& demo : demos) {
-    const std::vector<double> found =
-        inner(learning::detectKeyframes(model, demo, options.detection));
-    const std::vector<double> true_inner = inner(*demo.keyframes);
-    matched += learning::scoreKeyframes(found, true_inner, options.score_margin).matched;
-    detected += found.size();
-    truth += true_inner.size();
-  }
-  learning::KeyframeScore s;
-  s.matched = matched;
-  s.precision = detected == 0 ? 1.0 : matched / static_cast<double>(detected);
-  s.recall = truth == 0 ? 1.0 : matched / static_cast<double>(truth);
-  const double sum = s.precision + s.recall;
-  s.f1 = sum > 0 ? 2 * s.precision * s.recall / sum : 0.0;
-  return s;
-}
-
 std::string scoreText(const learning::KeyframeScore& s) {
   return fmt::format("F1 {:.3f} (precision {:.3f}, recall {:.3f}, {} matched)", s.f1, s.precision,
                      s.recall, s.matched);
@@ -83,11 +54,15 @@ int runLearnSegmenter(const LearnSegmenterOptions& options) {
   learning::saveSegmenter(model, options.output);
   std::cout << fmt::format("trained on {} demonstrations, wrote {}\n", train.size(),
                            options.output.string());
-  std::cout << fmt::format("training {} within {} s\n", scoreText(score(model, train, options)),
-                           options.score_margin);
+  std::cout << fmt::format(
+      "training {} within {} s\n",
+      scoreText(learning::scoreDetection(model, train, options.detection, options.score_margin)),
+      options.score_margin);
   if (!held_out.empty())
     std::cout << fmt::format("held-out ({} demonstrations) {} within {} s\n", held_out.size(),
-                             scoreText(score(model, held_out, options)), options.score_margin);
+                             scoreText(learning::scoreDetection(model, held_out, options.detection,
+                                                                options.score_margin)),
+                             options.score_margin);
   return kExitOk;
 }
 

@@ -220,8 +220,9 @@ CLI::App* addBench(CLI::App& app, BenchCommandOptions& options) {
       "Examples:\n  stratagem bench --experiments A,D2.1 --runs 20\n"
       "  stratagem bench --runs 100 --json bench.json --markdown\n"
       "  stratagem bench --runs 100 --resume bench.json --markdown");
-  cmd->add_option("--suite", options.suite, "Suite YAML: experiments, planners, paper figures")
-      ->capture_default_str();
+  cmd->add_option("--suite", options.suite,
+                  "Suite YAML: experiments, planners, paper figures (default: the shipped "
+                  "data/experiments.yaml)");
   cmd->add_option("--experiments", options.experiments, "Experiment ids to run (default: all)")
       ->delimiter(',');
   cmd->add_option("--planners", options.planners,
@@ -272,7 +273,6 @@ int main(int argc, char** argv) {
   PlanOptions plan;
   const CLI::App* plan_cmd = addPlan(app, plan);
   BenchCommandOptions bench;
-  bench.suite = STRATAGEM_DATA_DIR "/experiments.yaml";
   const CLI::App* bench_cmd = addBench(app, bench);
   std::vector<RegisteredCommand> registered;
   for (const auto& [order, add] : registeredCommands()) registered.push_back(add(app));

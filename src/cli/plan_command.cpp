@@ -8,15 +8,9 @@
 #include "cli_output.h"
 #include "commands.h"
 #include "option_checks.h"
+#include "stratagem/api/pipelines.h"
 #include "stratagem/core/error.h"
-#include "stratagem/planning/shortcut.h"
 #include "stratagem/planning/strategy_planner.h"
-#include "stratagem/planning/time_parameterization.h"
-#include "stratagem/planning/trajectory_writer.h"
-#include "stratagem/robot/robot_model.h"
-#include "stratagem/robot/scene.h"
-#include "stratagem/strategy/hierarchy.h"
-#include "stratagem/strategy/strategy_io.h"
 
 namespace stratagem::cli {
 namespace {
@@ -62,53 +56,47 @@ void checkOptions(const PlanOptions& options) {
   }
 }
 
+/// The library's request for the command's options.
+api::PlanRequest planRequest(const PlanOptions& options) {
+  api::PlanRequest request;
+  request.planner = options.planner;
+  request.parameters = options.parameters;
+  request.budget_s = options.budget_s;
+  request.shortcut = options.shortcut;
+  request.retime = options.retime;
+  request.acceleration = options.acceleration;
+  return request;
+}
+
 }  // namespace
 
 int runPlan(const PlanOptions& options) {
   checkOptions(options);
-  const StrategyFiles files =
-      loadStrategyFiles(options.strategy, options.robot, options.scene, options.package_paths);
-  const auto& [loaded, expanded, robot, scene] = files;
-  const Eigen::VectorXd start = robot::startConfiguration(robot, scene);
-
-  planning::StrategyPlanOptions plan_options;
-  plan_options.planner = options.planner;
-  plan_options.parameters = options.parameters;
+  const api::Problem problem =
+      api::loadProblem(options.strategy, options.robot, options.scene, options.package_paths);
+  const api::PlanRequest request = planRequest(options);
   ProgressLine progress;
-  plan_options.progress = [&progress](const planning::PlanProgress& p) { progress.show(p); };
-  const planning::Plan plan = planning::planStrategy(robot, scene, expanded, start, plan_options,
-                                                     Termination::timeBudget(options.budget_s));
+  api::PlanRequest shown = request;
+  shown.progress = [&progress](const planning::PlanProgress& p) { progress.show(p); };
+  const api::PlannedStrategy planned = api::planStrategy(problem, shown);
   progress.clear();
-  if (!plan.solved()) {
-    std::cout << fmt::format("no plan: {}: {}\n", planning::toString(plan.status), plan.message);
-    std::cout << "(" << summary(plan.stats) << ")\n";
+  if (!planned.solved()) {
+    std::cout << fmt::format("no plan: {}: {}\n", planning::toString(planned.plan.status),
+                             planned.plan.message);
+    std::cout << "(" << summary(planned.plan.stats) << ")\n";
     return kExitNegative;
   }
-  const planning::PlanningProblem whole(robot, scene, expanded, start, options.parameters);
-  planning::Plan final_plan = plan;
-  if (options.shortcut) {
-    Rng rng(options.parameters.seed);
-    const Termination termination = Termination::timeBudget(options.budget_s);
-    final_plan = plan.worlds.empty() ? planning::shortcut(whole, plan, rng, {}, termination)
-                                     : planning::shortcutInWorlds(robot, plan, options.parameters,
-                                                                  rng, {}, termination);
-  }
-  planning::TimeOptions time_options;
-  time_options.acceleration_limits = {options.acceleration};
-  auto timed = options.retime ? planning::parameterizeTime(whole, final_plan, time_options)
-                              : planning::TimeParameterization{planning::toTimedPath(final_plan),
-                                                               false, "--no-retime"};
-  if (!plan.worlds.empty()) planning::addObjectPoses(robot, plan.worlds, timed.path);
-  const std::filesystem::path output = options.output.empty()
-                                           ? std::filesystem::path(loaded.name + ".trajectory.json")
-                                           : options.output;
-  planning::writeTrajectory(output, timed.path, loaded.name, robot,
-                            {options.planner, options.parameters.seed, plan.stats});
-  std::cout << fmt::format("solved by {} ({})\n", options.planner, summary(plan.stats));
-  std::cout << fmt::format(
-      "trajectory: {} points, {:.3f} s{} -> {}\n", timed.path.times.size(), timed.path.times.back(),
-      timed.within_acceleration_limits ? "" : fmt::format(" (tick timing kept: {})", timed.message),
-      output.string());
+  const std::filesystem::path output =
+      options.output.empty() ? std::filesystem::path(problem.loaded.name + ".trajectory.json")
+                             : options.output;
+  api::writePlannedStrategy(output, planned, problem, request);
+  std::cout << fmt::format("solved by {} ({})\n", options.planner, summary(planned.plan.stats));
+  std::cout << fmt::format("trajectory: {} points, {:.3f} s{} -> {}\n", planned.path.times.size(),
+                           planned.path.times.back(),
+                           planned.within_acceleration_limits
+                               ? ""
+                               : fmt::format(" (tick timing kept: {})", planned.timing_message),
+                           output.string());
   return kExitOk;
 }
 

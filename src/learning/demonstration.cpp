@@ -235,6 +235,7 @@ Demonstration loadDemonstration(const std::filesystem::path& csv, std::uintmax_t
   checkHeldObjects(meta.scene, layout);
   Demonstration demo = seriesOf(table, layout);
   demo.name = csv.stem().string();
+  demo.source = csv;
   demo.scene = meta.scene;
   demo.scene_file = meta.scene_file;
   for (const SensorEntry& s : meta.sensors) demo.sensor_frames[s.name.key] = s.frame.value.Scalar();

@@ -344,6 +344,37 @@ std::vector<KeyframePair> pairKeyframes(const std::vector<double>& detected,
   return pairs;
 }
 
+namespace {
+
+/// The inner keyframes (the first and last times are always nodes and are not scored).
+std::vector<double> innerKeyframes(const std::vector<double>& keyframes) {
+  if (keyframes.size() < 2) return {};
+  return {keyframes.begin() + 1, keyframes.end() - 1};
+}
+
+}  // namespace
+
+KeyframeScore scoreDetection(const SegmenterModel& model, const std::vector<Demonstration>& demos,
+                             const KeyframeDetectionOptions& detection, double margin_seconds) {
+  int matched = 0;
+  std::size_t detected = 0, truth = 0;
+  for (const Demonstration& demo : demos) {
+    if (!demo.keyframes) throw UsageError("scoreDetection: " + demo.name + " has no keyframes");
+    const std::vector<double> found = innerKeyframes(detectKeyframes(model, demo, detection));
+    const std::vector<double> true_inner = innerKeyframes(*demo.keyframes);
+    matched += scoreKeyframes(found, true_inner, margin_seconds).matched;
+    detected += found.size();
+    truth += true_inner.size();
+  }
+  KeyframeScore s;
+  s.matched = matched;
+  s.precision = detected == 0 ? 1.0 : matched / static_cast<double>(detected);
+  s.recall = truth == 0 ? 1.0 : matched / static_cast<double>(truth);
+  const double sum = s.precision + s.recall;
+  s.f1 = sum > 0 ? 2 * s.precision * s.recall / sum : 0.0;
+  return s;
+}
+
 KeyframeScore scoreKeyframes(const std::vector<double>& detected, const std::vector<double>& truth,
                              double margin_seconds) {
   KeyframeScore score;

@@ -234,6 +234,8 @@ class Loader {
   /// Loads `file` (named in messages as written); `include` is the `strategy:` field that
   /// names it (nullptr for the top file).
   std::shared_ptr<const StrategyGraph> load(const fs::path& file, const Field* include);
+  /// Reads the top strategy from `text` as if it were the file `as_file`.
+  StrategyGraph read(const std::string& text, const fs::path& as_file);
   /// Counts `nodes` and `arcs` more into the expanded size of the file being read; throws
   /// InputError at `field` when that passes a limit.
   void count(std::size_t nodes, std::size_t arcs, const Field& field);
@@ -384,7 +386,20 @@ std::shared_ptr<const StrategyGraph> Loader::load(const fs::path& file, const Fi
   return graph;
 }
 
+StrategyGraph Loader::read(const std::string& text, const fs::path& as_file) {
+  const yaml_io::Document document = yaml_io::parseText(text, as_file, "strategy");
+  counting_.emplace_back();
+  StrategyGraph graph = readGraph(as_file, document, *this);
+  counting_.pop_back();
+  return graph;
+}
+
 }  // namespace
+
+StrategyGraph parseStrategy(const std::string& text, const std::filesystem::path& as_file) {
+  Loader loader;
+  return loader.read(text, as_file);
+}
 
 StrategyGraph loadStrategy(const std::filesystem::path& file) {
   Loader loader;

@@ -73,17 +73,21 @@ Document parseFile(const fs::path& file, std::string_view what) {
   }
   std::stringstream text;
   text << in.rdbuf();
-  if (text.str().size() > kMaxYamlBytes) {  // a pipe or special file that has no size
-    throw InputError({file.string()}, std::string(what) + " too large: at most " +
-                                          std::to_string(kMaxYamlBytes) + " bytes (64 MiB)");
+  return parseText(text.str(), file, what);
+}
+
+Document parseText(const std::string& text, const fs::path& as_file, std::string_view what) {
+  if (text.size() > kMaxYamlBytes) {  // a pipe or special file that has no size
+    throw InputError({as_file.string()}, std::string(what) + " too large: at most " +
+                                             std::to_string(kMaxYamlBytes) + " bytes (64 MiB)");
   }
   try {
-    YAML::Node root = YAML::Load(text.str());
-    if (root.IsNull()) throw InputError({file.string(), 1, 1}, "empty " + std::string(what));
-    requireBoundedExpansion(root, file.string());
-    return {file.string(), file.parent_path(), root};
+    YAML::Node root = YAML::Load(text);
+    if (root.IsNull()) throw InputError({as_file.string(), 1, 1}, "empty " + std::string(what));
+    requireBoundedExpansion(root, as_file.string());
+    return {as_file.string(), as_file.parent_path(), root};
   } catch (const YAML::Exception& e) {
-    throw InputError({file.string(), e.mark.line + 1, e.mark.column + 1},
+    throw InputError({as_file.string(), e.mark.line + 1, e.mark.column + 1},
                      "YAML syntax error: " + e.msg);
   }
 }

@@ -113,6 +113,12 @@ std::vector<KeyframePair> pairKeyframes(const std::vector<double>& detected,
 KeyframeScore scoreKeyframes(const std::vector<double>& detected, const std::vector<double>& truth,
                              double margin_seconds);
 
+/// The model's detection scored over the inner keyframes (the first and last times, always
+/// nodes, are not scored) of all `demos` together; each needs its true keyframes (UsageError
+/// otherwise).
+KeyframeScore scoreDetection(const SegmenterModel& model, const std::vector<Demonstration>& demos,
+                             const KeyframeDetectionOptions& detection, double margin_seconds);
+
 /// Writes `model` to `file` as `stratagem.segmenter/1` (numbers exact). Throws UsageError for
 /// a model that does not fit its feature options, InputError when the file cannot be written.
 void saveSegmenter(const SegmenterModel& model, const std::filesystem::path& file);

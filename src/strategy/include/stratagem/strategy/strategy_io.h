@@ -33,6 +33,11 @@ inline constexpr std::size_t kMaxSubStrategyDepth = 64;
 /// expansion: yaml_io::parseFile) throw InputError too.
 StrategyGraph loadStrategy(const std::filesystem::path& file);
 
+/// Loads a strategy from `text` (the file format; JSON, being YAML, too) as loadStrategy loads
+/// a file, as if it were the file `as_file`: messages name it, and its robot, scene and
+/// sub-strategy files resolve against its folder.
+StrategyGraph parseStrategy(const std::string& text, const std::filesystem::path& as_file);
+
 /// The strategy file text of `graph` (FORMATS.md "Strategy"), such that loading it gives the
 /// same graph back: same name, nodes, arcs and conditional arcs in the same order, every number
 /// exact (shortest form, `.inf` for infinite bounds), angles in the `_deg` keys they were read

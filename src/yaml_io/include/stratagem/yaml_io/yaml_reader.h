@@ -38,6 +38,11 @@ inline constexpr std::size_t kMaxYamlNodes = 1'000'000;
 /// `what` names the kind of file in messages ("strategy file", "scene file", ...).
 Document parseFile(const std::filesystem::path& file, std::string_view what);
 
+/// Parses `text` as parseFile parses a file's content; messages name `as_file`, and the
+/// document's folder is its folder.
+Document parseText(const std::string& text, const std::filesystem::path& as_file,
+                   std::string_view what);
+
 /// One value in a file with the key it stands under and where it is.
 struct Field {
   const Document* document;  ///< the file it is in

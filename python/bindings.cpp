@@ -1,0 +1,676 @@
+// The Python face (`import stratagem`): pybind11 over stratagem::api, with numpy arrays for
+// configurations, times and poses. It converts and calls; the pipelines are the library's.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <future>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "stratagem/api/data_directory.h"
+#include "stratagem/api/pipelines.h"
+#include "stratagem/api/problem.h"
+#include "stratagem/core/error.h"
+#include "stratagem/learning/demonstration.h"
+#include "stratagem/planning/trajectory_writer.h"
+#include "stratagem/robot/collision.h"
+#include "stratagem/robot/kinematics.h"
+#include "stratagem/strategy/strategy_io.h"
+
+namespace py = pybind11;
+using namespace stratagem;
+
+namespace {
+
+using Path = std::filesystem::path;
+using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// A loaded robot, shared by the plans made for it.
+struct Robot {
+  std::shared_ptr<const robot::RobotModel> model;
+};
+
+/// A loaded scene.
+struct Scene {
+  std::shared_ptr<const robot::Scene> scene;
+};
+
+/// A loaded strategy (as written; expanded when planned or checked).
+struct Strategy {
+  std::shared_ptr<const strategy::StrategyGraph> graph;
+};
+
+/// A robot, scene or strategy argument: the object itself, or the path of its file.
+using RobotArg = std::optional<std::variant<Robot, Path>>;
+using SceneArg = std::optional<std::variant<Scene, Path>>;
+using StrategyArg = std::variant<Strategy, Path>;
+
+/// A strategy planned, with the problem it was planned for (to save and check it).
+struct Plan {
+  std::shared_ptr<const api::Problem> problem;
+  api::PlanRequest request;
+  api::PlannedStrategy planned;
+};
+
+/// The result of a check.
+struct Report {
+  validation::ValidationReport report;
+};
+
+/// The configuration vector of `q`, checked against the robot's dof (ValueError otherwise).
+Eigen::VectorXd configuration(const robot::RobotModel& model, const Eigen::VectorXd& q) {
+  if (q.size() != model.dof()) {
+    throw py::value_error("q has " + std::to_string(q.size()) + " values, the robot " +
+                          model.name() + " has " + std::to_string(model.dof()) + " joints");
+  }
+  return q;
+}
+
+Matrix poseMatrix(const Eigen::Isometry3d& pose) { return pose.matrix(); }
+
+/// The problem of a plan or check: the strategy with the robot and scene given (objects or
+/// files) or the strategy's defaults.
+std::shared_ptr<const api::Problem> problemOf(const StrategyArg& strategy, const RobotArg& robot,
+                                              const SceneArg& scene,
+                                              const std::vector<Path>& package_paths) {
+  strategy::StrategyGraph graph = std::holds_alternative<Strategy>(strategy)
+                                      ? *std::get<Strategy>(strategy).graph
+                                      : strategy::loadStrategy(std::get<Path>(strategy));
+  std::optional<robot::RobotModel> model;
+  if (robot) {
+    model = std::holds_alternative<Robot>(*robot)
+                ? *std::get<Robot>(*robot).model
+                : robot::RobotModel::load(std::get<Path>(*robot), {package_paths});
+  }
+  std::optional<robot::Scene> world;
+  if (scene) {
+    world = std::holds_alternative<Scene>(*scene) ? *std::get<Scene>(*scene).scene
+                                                  : robot::loadScene(std::get<Path>(*scene));
+  }
+  return std::make_shared<const api::Problem>(
+      api::makeProblem(std::move(graph), std::move(model), std::move(world), package_paths));
+}
+
+/// Runs `work(cancel)` with the GIL released on a worker thread, while this thread waits and
+/// lets Python's signal handlers run: a KeyboardInterrupt sets the cancel flag, waits for the
+/// work to stop and is raised. Exceptions of the work are rethrown here.
+template <typename Result, typename Work>
+Result cancellable(Work work) {
+  std::atomic<bool> cancel{false};
+  std::future<Result> result = std::async(std::launch::async, [&] { return work(&cancel); });
+  constexpr auto kPoll = std::chrono::milliseconds(20);
+  while (true) {
+    {
+      py::gil_scoped_release released;
+      if (result.wait_for(kPoll) == std::future_status::ready) break;
+    }
+    if (PyErr_CheckSignals() != 0) {
+      cancel = true;
+      {
+        py::gil_scoped_release released;
+        result.wait();
+      }
+      throw py::error_already_set();
+    }
+  }
+  return result.get();
+}
+
+/// Sets the planner parameter `name` from a Python value (TypeError for an unknown name).
+void setParameter(planning::PlannerParameters& p, const std::string& name, const py::handle& v) {
+  if (name == "tick_seconds")
+    p.tick_seconds = v.cast<double>();
+  else if (name == "velocity_scale")
+    p.velocity_scale = v.cast<double>();
+  else if (name == "max_step")
+    p.max_step = v.cast<double>();
+  else if (name == "constrained_sample_probability")
+    p.constrained_sample_probability = v.cast<double>();
+  else if (name == "goal_sample_probability")
+    p.goal_sample_probability = v.cast<double>();
+  else if (name == "max_extend_steps")
+    p.max_extend_steps = v.cast<int>();
+  else if (name == "projector")
+    p.projector = v.cast<std::string>();
+  else if (name == "collision_substeps")
+    p.collision_substeps = v.cast<int>();
+  else if (name == "goal_test_node_cap")
+    p.goal_test_node_cap = v.cast<std::uint64_t>();
+  else
+    throw py::type_error("plan() got an unexpected keyword argument '" + name + "'");
+}
+
+Plan plan(const StrategyArg& strategy, const RobotArg& robot, const SceneArg& scene,
+          const std::string& planner, std::uint64_t seed, double budget, bool shortcut, bool retime,
+          double acceleration, const std::vector<Path>& package_paths,
+          const py::kwargs& parameters) {
+  Plan result;
+  result.request.planner = planner;
+  result.request.parameters.seed = seed;
+  result.request.budget_s = budget;
+  result.request.shortcut = shortcut;
+  result.request.retime = retime;
+  result.request.acceleration = acceleration;
+  for (const auto& [key, value] : parameters) {
+    setParameter(result.request.parameters, key.cast<std::string>(), value);
+  }
+  try {
+    api::checkPlanRequest(result.request);
+  } catch (const UsageError& e) {
+    throw py::value_error(e.what());
+  }
+  result.problem = problemOf(strategy, robot, scene, package_paths);
+  result.planned = cancellable<api::PlannedStrategy>([&](const std::atomic<bool>* cancel) {
+    api::PlanRequest request = result.request;
+    request.cancel = cancel;
+    return api::planStrategy(*result.problem, request);
+  });
+  return result;
+}
+
+/// A numpy copy of `values`.
+py::array_t<double> array(const std::vector<double>& values) {
+  return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+}
+
+/// The times of a plan's path (empty when unsolved).
+py::array_t<double> planTimes(const Plan& p) { return array(p.planned.path.times); }
+
+/// The configurations of a plan's path, one row per time.
+Matrix planConfigurations(const Plan& p) {
+  const auto& path = p.planned.path.configurations;
+  Matrix q(static_cast<Eigen::Index>(path.size()), p.problem->robot.dof());
+  for (std::size_t k = 0; k < path.size(); ++k) q.row(static_cast<Eigen::Index>(k)) = path[k];
+  return q;
+}
+
+py::dict planStats(const planning::PlanStats& s) {
+  py::dict d;
+  d["time_s"] = s.time_s;
+  d["iterations"] = s.iterations;
+  d["tree_nodes"] = s.tree_nodes;
+  d["forward_nodes"] = s.forward_nodes;
+  d["backward_nodes"] = s.backward_nodes;
+  d["projections"] = s.projections;
+  d["projection_failures"] = s.projection_failures;
+  d["collision_checks"] = s.collision_checks;
+  d["temporal_prunes"] = s.temporal_prunes;
+  d["goal_tests"] = s.goal_tests;
+  d["goal_samples"] = s.goal_samples;
+  d["segments"] = s.segments;
+  return d;
+}
+
+/// The trajectory to check: a plan's own, or a trajectory file read for the problem's robot.
+validation::Trajectory trajectoryArg(const std::variant<Plan, Path>& trajectory,
+                                     const api::Problem& problem) {
+  if (std::holds_alternative<Plan>(trajectory)) {
+    const Plan& p = std::get<Plan>(trajectory);
+    if (!p.planned.solved()) throw py::value_error("the plan is not solved: nothing to check");
+    return api::trajectoryOf(p.planned, problem);
+  }
+  return validation::loadTrajectory(std::get<Path>(trajectory), problem.robot);
+}
+
+Report check(const StrategyArg& strategy, const std::variant<Plan, Path>& trajectory,
+             const RobotArg& robot, const SceneArg& scene, const std::vector<Path>& package_paths) {
+  RobotArg robot_arg = robot;
+  if (!robot_arg && std::holds_alternative<Plan>(trajectory)) {
+    robot_arg =
+        Robot{std::make_shared<const robot::RobotModel>(std::get<Plan>(trajectory).problem->robot)};
+  }
+  const auto problem = problemOf(strategy, robot_arg, scene, package_paths);
+  const validation::Trajectory checked = trajectoryArg(trajectory, *problem);
+  py::gil_scoped_release released;
+  return Report{api::checkTrajectory(*problem, checked)};
+}
+
+/// A demonstration argument: loaded, or its CSV file.
+using DemoArg = std::variant<learning::Demonstration, Path>;
+
+py::tuple learn(const std::vector<DemoArg>& demos, const std::optional<Path>& segmenter,
+                bool true_keyframes, const std::optional<Path>& robot,
+                const std::optional<Path>& scene, const std::string& name, double padding,
+                int max_per_arc, int max_per_node, bool grow) {
+  std::vector<learning::Demonstration> loaded;
+  for (const DemoArg& d : demos) {
+    loaded.push_back(std::holds_alternative<Path>(d)
+                         ? learning::loadDemonstration(std::get<Path>(d))
+                         : std::get<learning::Demonstration>(d));
+  }
+  if (loaded.empty()) throw py::value_error("learn() needs at least one demonstration");
+  api::LearnRequest request;
+  request.segmenter = segmenter;
+  request.true_keyframes = true_keyframes;
+  request.learning.strategy_name = name;
+  request.learning.robot = robot.value_or(Path());
+  request.learning.scene = scene.value_or(Path());
+  request.learning.padding = padding;
+  request.learning.max_per_arc = max_per_arc;
+  request.learning.max_per_node = max_per_node;
+  request.learning.grow = grow;
+  learning::LearnedStrategy learned = [&] {
+    py::gil_scoped_release released;
+    return api::learnStrategy(loaded, request);
+  }();
+  return py::make_tuple(
+      Strategy{std::make_shared<const strategy::StrategyGraph>(std::move(learned.strategy))},
+      learning::learnReportJson(learned.report));
+}
+
+std::vector<learning::Demonstration> demoGen(const StrategyArg& strategy, int n, std::uint64_t seed,
+                                             const RobotArg& robot, const SceneArg& scene,
+                                             const std::optional<Path>& output,
+                                             const std::optional<std::string>& name,
+                                             double task_area, double grasp_yaw_deg,
+                                             const std::vector<Path>& package_paths) {
+  const auto problem = problemOf(strategy, robot, scene, package_paths);
+  demos::DemoGenOptions options;
+  options.count = n;
+  options.seed = seed;
+  options.name = name.value_or(problem->loaded.name.empty() ? "demo" : problem->loaded.name);
+  options.task_area_m = task_area;
+  options.grasp_yaw_deg = grasp_yaw_deg;
+  try {
+    demos::checkDemoGenOptions(options);
+  } catch (const UsageError& e) {
+    throw py::value_error(e.what());
+  }
+  return cancellable<std::vector<learning::Demonstration>>([&](const std::atomic<bool>* cancel) {
+    demos::DemoGenOptions run = options;
+    run.cancel = cancel;
+    if (!output) return api::generateDemonstrations(*problem, run, {});
+    const api::DemoBatch batch = api::makeDemonstrations(*problem, run, *output, false, {});
+    std::vector<learning::Demonstration> written;
+    for (const Path& csv : batch.written) written.push_back(learning::loadDemonstration(csv));
+    return written;
+  });
+}
+
+/// The pose channels of a demonstration as N x 7 arrays (x, y, z, qw, qx, qy, qz).
+std::map<std::string, Matrix> demoPoses(const learning::Demonstration& d) {
+  std::map<std::string, Matrix> poses;
+  for (const auto& [entity, samples] : d.poses) {
+    Matrix m(static_cast<Eigen::Index>(samples.size()), 7);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const auto& s = samples[k];
+      const auto row = static_cast<Eigen::Index>(k);
+      m.row(row) << s.position.x(), s.position.y(), s.position.z(), s.orientation.w(),
+          s.orientation.x(), s.orientation.y(), s.orientation.z();
+    }
+    poses.emplace(entity, std::move(m));
+  }
+  return poses;
+}
+
+/// Rows of `samples` (each a vector of the same size) as a matrix.
+template <typename Vector>
+Matrix rows(const std::vector<Vector>& samples) {
+  const Eigen::Index cols = samples.empty() ? 0 : static_cast<Eigen::Index>(samples[0].size());
+  Matrix m(static_cast<Eigen::Index>(samples.size()), cols);
+  for (std::size_t k = 0; k < samples.size(); ++k) m.row(static_cast<Eigen::Index>(k)) = samples[k];
+  return m;
+}
+
+/// Raises stratagem.InputError with the error's file, line, column, key and value attributes.
+void registerInputError(py::module_& m) {
+  static py::exception<InputError> type(m, "InputError", PyExc_Exception);
+  type.doc() =
+      "Bad input: a malformed or inconsistent file or value. Attributes: file, line, column "
+      "(0 when unknown), key, value (empty when unknown), problem (what is wrong).";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      py::object error = py::reinterpret_borrow<py::object>(type.ptr())(e.what());
+      error.attr("file") = e.where().file;
+      error.attr("line") = e.where().line;
+      error.attr("column") = e.where().column;
+      error.attr("key") = e.key();
+      error.attr("value") = e.value();
+      error.attr("problem") = e.problem();
+      PyErr_SetObject(type.ptr(), error.ptr());
+    } catch (const UsageError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+}
+
+void bindRobot(py::module_& m) {
+  py::class_<Robot>(m, "Robot", "A robot: its URDF with the setup's groups, sensors and start.")
+      .def_static(
+          "load",
+          [](const Path& setup, const std::vector<Path>& package_paths) {
+            return Robot{std::make_shared<const robot::RobotModel>(
+                robot::RobotModel::load(setup, {package_paths}))};
+          },
+          py::arg("path"), py::arg("package_paths") = std::vector<Path>{},
+          "Loads a robot setup YAML and its URDF; package:// URIs resolve in package_paths.")
+      .def_property_readonly("name", [](const Robot& r) { return r.model->name(); })
+      .def_property_readonly(
+          "dof", [](const Robot& r) { return r.model->dof(); },
+          "The size of a configuration vector.")
+      .def_property_readonly(
+          "joint_names", [](const Robot& r) { return r.model->jointNames(); },
+          "The joints of a configuration vector, in order.")
+      .def_property_readonly(
+          "lower", [](const Robot& r) { return r.model->lowerLimits(); },
+          "Lower joint limits, radians (metres for prismatic joints).")
+      .def_property_readonly(
+          "upper", [](const Robot& r) { return r.model->upperLimits(); },
+          "Upper joint limits, radians (metres for prismatic joints).")
+      .def_property_readonly(
+          "velocity", [](const Robot& r) { return r.model->velocityLimits(); },
+          "Joint velocity limits, rad/s (m/s).")
+      .def_property_readonly(
+          "start", [](const Robot& r) { return r.model->startConfiguration(); },
+          "The setup's start configuration.")
+      .def_property_readonly(
+          "links",
+          [](const Robot& r) {
+            std::vector<std::string> names;
+            for (const auto& link : r.model->links()) names.push_back(link.name);
+            return names;
+          },
+          "Link names, in URDF order.")
+      .def_property_readonly(
+          "groups",
+          [](const Robot& r) {
+            std::map<std::string, std::vector<int>> groups;
+            for (const auto& mp : r.model->manipulators()) groups[mp.name] = mp.q_indices;
+            for (const auto& h : r.model->hands()) groups[h.name] = h.q_indices;
+            return groups;
+          },
+          "Manipulators and hands: group name -> indices into a configuration vector.")
+      .def(
+          "fk",
+          [](const Robot& r, const Eigen::VectorXd& q) {
+            robot::RobotData data(*r.model);
+            robot::forwardKinematics(*r.model, data, configuration(*r.model, q));
+            std::map<std::string, Matrix> poses;
+            for (std::size_t i = 0; i < r.model->links().size(); ++i) {
+              poses.emplace(r.model->links()[i].name, poseMatrix(data.link_poses[i]));
+            }
+            return poses;
+          },
+          py::arg("q"), "World pose (4 x 4) of every link at configuration q, by link name.")
+      .def(
+          "tcp",
+          [](const Robot& r, const Eigen::VectorXd& q, const std::string& manipulator) {
+            const robot::Manipulator* found = r.model->findManipulator(manipulator);
+            if (found == nullptr) throw py::value_error("no manipulator '" + manipulator + "'");
+            robot::RobotData data(*r.model);
+            robot::forwardKinematics(*r.model, data, configuration(*r.model, q));
+            return poseMatrix(robot::tcpPose(*r.model, data, *found));
+          },
+          py::arg("q"), py::arg("manipulator"), "World pose (4 x 4) of a manipulator's TCP.")
+      .def(
+          "check",
+          [](const Robot& r, const Eigen::VectorXd& q, const Scene& scene) {
+            const robot::CollisionModel collision(*r.model, *scene.scene);
+            robot::RobotData data(*r.model);
+            robot::forwardKinematics(*r.model, data, configuration(*r.model, q));
+            robot::CollisionData buffers(collision);
+            const robot::CollisionReport report = robot::checkCollisions(collision, buffers, data);
+            py::dict d;
+            d["collision"] = report.inCollision();
+            std::vector<std::pair<std::string, std::string>> colliding;
+            for (const auto& pair : report.colliding)
+              colliding.emplace_back(pair.name_a, pair.name_b);
+            d["colliding"] = colliding;
+            d["min_clearance"] = report.min_distance;
+            d["closest"] =
+                report.closest.a < 0
+                    ? py::object(py::none())
+                    : py::object(py::make_tuple(report.closest.name_a, report.closest.name_b));
+            return d;
+          },
+          py::arg("q"), py::arg("scene"),
+          "Collision report of configuration q in the scene: {collision, colliding (pairs in "
+          "contact), min_clearance (m), closest (the nearest pair)}.")
+      .def("__repr__", [](const Robot& r) {
+        return "<stratagem.Robot " + r.model->name() + ", " + std::to_string(r.model->dof()) +
+               " joints>";
+      });
+}
+
+void bindScene(py::module_& m) {
+  py::class_<Scene>(m, "Scene", "The objects around the robot and its start configuration.")
+      .def_static(
+          "load",
+          [](const Path& path) {
+            return Scene{std::make_shared<const robot::Scene>(robot::loadScene(path))};
+          },
+          py::arg("path"), "Loads a scene YAML.")
+      .def_property_readonly(
+          "objects",
+          [](const Scene& s) {
+            std::vector<std::string> names;
+            for (const auto& o : s.scene->objects) names.push_back(o.name);
+            return names;
+          },
+          "Object names, in file order.")
+      .def(
+          "pose",
+          [](const Scene& s, const std::string& name) {
+            const robot::SceneObject* object = s.scene->findObject(name);
+            if (object == nullptr) throw py::value_error("no object '" + name + "' in the scene");
+            return poseMatrix(object->pose);
+          },
+          py::arg("name"), "World pose (4 x 4) of a fixed object.")
+      .def(
+          "held_by",
+          [](const Scene& s, const std::string& name) {
+            const robot::SceneObject* object = s.scene->findObject(name);
+            if (object == nullptr) throw py::value_error("no object '" + name + "' in the scene");
+            return object->held_by;
+          },
+          py::arg("name"), "The manipulator holding an object, or None.")
+      .def(
+          "start",
+          [](const Scene& s, const Robot& r) {
+            return robot::startConfiguration(*r.model, *s.scene);
+          },
+          py::arg("robot"), "The start configuration of the robot in this scene.");
+}
+
+void bindStrategy(py::module_& m) {
+  py::class_<Strategy>(m, "Strategy", "A strategy graph: nodes (time points) and arcs.")
+      .def_static(
+          "load",
+          [](const Path& path) {
+            return Strategy{
+                std::make_shared<const strategy::StrategyGraph>(strategy::loadStrategy(path))};
+          },
+          py::arg("path"), "Loads a strategy YAML (and the sub-strategies it includes).")
+      .def_static(
+          "from_text",
+          [](const std::string& text, const Path& as_file) {
+            return Strategy{std::make_shared<const strategy::StrategyGraph>(
+                strategy::parseStrategy(text, as_file))};
+          },
+          py::arg("text"), py::arg("as_file"),
+          "Loads a strategy from YAML (or JSON) text, as if it were the file as_file: errors "
+          "name it, and robot, scene and sub-strategy paths resolve against its folder.")
+      .def_property_readonly("name", [](const Strategy& s) { return s.graph->name; })
+      .def_property_readonly(
+          "nodes",
+          [](const Strategy& s) {
+            std::vector<std::string> ids;
+            for (const auto& node : s.graph->nodes) ids.push_back(node.id);
+            return ids;
+          },
+          "Node ids, in file order.")
+      .def_property_readonly(
+          "arcs",
+          [](const Strategy& s) {
+            std::vector<std::pair<std::string, std::string>> arcs;
+            for (const auto& arc : s.graph->arcs) arcs.emplace_back(arc.from, arc.to);
+            return arcs;
+          },
+          "Arcs as (from, to) node ids, in file order.")
+      .def_property_readonly(
+          "robot",
+          [](const Strategy& s) {
+            return s.graph->robot.empty() ? std::optional<Path>() : s.graph->robot;
+          },
+          "The default robot setup file, or None.")
+      .def_property_readonly(
+          "scene",
+          [](const Strategy& s) {
+            return s.graph->scene.empty() ? std::optional<Path>() : s.graph->scene;
+          },
+          "The default scene file, or None.")
+      .def(
+          "to_yaml", [](const Strategy& s) { return strategy::strategyYaml(*s.graph); },
+          "The strategy file text.")
+      .def(
+          "save",
+          [](const Strategy& s, const Path& path) { strategy::writeStrategy(path, *s.graph); },
+          py::arg("path"), "Writes the strategy file (paths relative to its folder).")
+      .def("__repr__", [](const Strategy& s) {
+        return "<stratagem.Strategy " + s.graph->name + ", " +
+               std::to_string(s.graph->nodes.size()) + " nodes, " +
+               std::to_string(s.graph->arcs.size()) + " arcs>";
+      });
+}
+
+void bindPlan(py::module_& m) {
+  py::class_<Plan>(m, "Plan", "A planned strategy: the timed path and what the planner did.")
+      .def_property_readonly("solved", [](const Plan& p) { return p.planned.solved(); })
+      .def_property_readonly(
+          "status",
+          [](const Plan& p) { return std::string(planning::toString(p.planned.plan.status)); },
+          "\"solved\", \"timeout\", \"temporally_inconsistent\", ...")
+      .def_property_readonly("message", [](const Plan& p) { return p.planned.plan.message; })
+      .def_property_readonly("times", &planTimes, "Seconds of every path point (N).")
+      .def_property_readonly("q", &planConfigurations, "Configurations (N x dof), radians.")
+      .def_property_readonly(
+          "node_times", [](const Plan& p) { return p.planned.path.node_times; },
+          "Node id -> seconds.")
+      .def_property_readonly(
+          "stats", [](const Plan& p) { return planStats(p.planned.plan.stats); },
+          "The planner's counters and time_s.")
+      .def_property_readonly("joint_names",
+                             [](const Plan& p) { return p.problem->robot.jointNames(); })
+      .def_property_readonly("within_acceleration_limits",
+                             [](const Plan& p) { return p.planned.within_acceleration_limits; })
+      .def(
+          "save",
+          [](const Plan& p, const Path& path) {
+            if (!p.planned.solved())
+              throw py::value_error("the plan is not solved: nothing to save");
+            api::writePlannedStrategy(path, p.planned, *p.problem, p.request);
+          },
+          py::arg("path"), "Writes the trajectory JSON (as `stratagem plan -o` does).")
+      .def("__repr__", [](const Plan& p) {
+        return "<stratagem.Plan " + std::string(planning::toString(p.planned.plan.status)) + ", " +
+               std::to_string(p.planned.path.times.size()) + " points>";
+      });
+}
+
+void bindReport(py::module_& m) {
+  py::class_<Report>(m, "Report", "The independent check of a trajectory against a strategy.")
+      .def_property_readonly("valid", [](const Report& r) { return r.report.valid(); })
+      .def_property_readonly(
+          "samples", [](const Report& r) { return r.report.samples; }, "Configurations checked.")
+      .def_property_readonly(
+          "skipped", [](const Report& r) { return r.report.skipped; },
+          "Constraints that cannot be checked offline (forces, torques).")
+      .def_property_readonly(
+          "violation",
+          [](const Report& r) -> py::object {
+            if (!r.report.violation) return py::none();
+            const validation::Violation& v = *r.report.violation;
+            py::dict d;
+            d["kind"] = validation::toString(v.kind);
+            d["time"] = v.time;
+            d["where"] = v.where;
+            d["what"] = v.what;
+            d["amount"] = v.amount;
+            return d;
+          },
+          "The first violation {kind, time, where, what, amount}, or None when valid.")
+      .def("__bool__", [](const Report& r) { return r.report.valid(); });
+}
+
+void bindDemonstration(py::module_& m) {
+  py::class_<learning::Demonstration>(m, "Demonstration",
+                                      "A recorded demonstration: poses, hand joints and forces.")
+      .def_static(
+          "load", [](const Path& csv) { return learning::loadDemonstration(csv); }, py::arg("csv"),
+          "Loads NAME.csv and NAME.yaml beside it.")
+      .def_readonly("name", &learning::Demonstration::name)
+      .def_property_readonly(
+          "times", [](const learning::Demonstration& d) { return array(d.times); },
+          "Seconds of every sample (N).")
+      .def_property_readonly("poses", &demoPoses,
+                             "Entity -> N x 7 (x, y, z, qw, qx, qy, qz), world frame.")
+      .def_property_readonly(
+          "joints",
+          [](const learning::Demonstration& d) {
+            std::map<std::string, Matrix> joints;
+            for (const auto& [hand, v] : d.joints) joints.emplace(hand, rows(v));
+            return joints;
+          },
+          "Hand -> N x joints, radians.")
+      .def_property_readonly(
+          "forces",
+          [](const learning::Demonstration& d) {
+            std::map<std::string, Matrix> forces;
+            for (const auto& [s, v] : d.forces) forces.emplace(s, rows(v));
+            return forces;
+          },
+          "Sensor -> N x 3, newtons.")
+      .def_readonly("keyframes", &learning::Demonstration::keyframes,
+                    "The true keyframes (seconds), or None.")
+      .def(
+          "save",
+          [](const learning::Demonstration& d, const Path& folder) {
+            return learning::writeDemonstration(folder, d);
+          },
+          py::arg("folder"), "Writes FOLDER/NAME.csv and .yaml; returns the CSV path.");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_stratagem, m) {
+  m.doc() = "stratagem's compiled core; use the `stratagem` package.";
+  registerInputError(m);
+  bindRobot(m);
+  bindScene(m);
+  bindStrategy(m);
+  bindPlan(m);
+  bindReport(m);
+  bindDemonstration(m);
+  m.def("plan", &plan, py::arg("strategy"), py::arg("robot") = py::none(),
+        py::arg("scene") = py::none(), py::arg("planner") = "tdcsp-birrt", py::arg("seed") = 1,
+        py::arg("budget") = 20.0, py::arg("shortcut") = true, py::arg("retime") = true,
+        py::arg("acceleration") = 4.0, py::arg("package_paths") = std::vector<Path>{});
+  m.def("check", &check, py::arg("strategy"), py::arg("trajectory"), py::arg("robot") = py::none(),
+        py::arg("scene") = py::none(), py::arg("package_paths") = std::vector<Path>{});
+  m.def("learn", &learn, py::arg("demos"), py::arg("segmenter") = py::none(),
+        py::arg("true_keyframes") = false, py::arg("robot") = py::none(),
+        py::arg("scene") = py::none(), py::arg("name") = "learned", py::arg("padding") = 0.001,
+        py::arg("max_per_arc") = 3, py::arg("max_per_node") = 2, py::arg("grow") = true);
+  m.def("demo_gen", &demoGen, py::arg("strategy"), py::arg("n") = 5, py::arg("seed") = 1,
+        py::arg("robot") = py::none(), py::arg("scene") = py::none(),
+        py::arg("output") = py::none(), py::arg("name") = py::none(),
+        py::arg("task_area") = demos::DemoGenOptions{}.task_area_m,
+        py::arg("grasp_yaw_deg") = demos::DemoGenOptions{}.grasp_yaw_deg,
+        py::arg("package_paths") = std::vector<Path>{});
+  m.def("data_dir", &api::dataDirectory,
+        "The shipped data folder (robots, scenes, strategies, models).");
+}
