@@ -233,8 +233,10 @@ Report check(const StrategyArg& strategy, const std::variant<Plan, Path>& trajec
   }
   const auto problem = problemOf(strategy, robot_arg, scene, package_paths);
   const validation::Trajectory checked = trajectoryArg(trajectory, *problem);
+  validation::ValidationOptions options;
+  options.record_margins = true;
   py::gil_scoped_release released;
-  return Report{api::checkTrajectory(*problem, checked)};
+  return Report{api::checkTrajectory(*problem, checked, options)};
 }
 
 /// A demonstration argument: loaded, or its CSV file.
@@ -603,6 +605,24 @@ void bindReport(py::module_& m) {
             return d;
           },
           "The first violation {kind, time, where, what, amount}, or None when valid.")
+      .def_property_readonly(
+          "margins",
+          [](const Report& r) {
+            py::list list;
+            for (const validation::ConstraintMargin& m : r.report.margins) {
+              py::dict d;
+              d["where"] = m.where;
+              d["what"] = m.what;
+              d["min"] = m.minimum();
+              d["at"] = m.timeOfMinimum();
+              d["times"] = array(m.times);
+              d["values"] = array(m.values);
+              list.append(d);
+            }
+            return list;
+          },
+          "Per constraint of every arc and node: {where, what, min, at, times, values}: how far "
+          "inside its region it stayed at each sample (m, rad for orientations; < 0 outside).")
       .def("__bool__", [](const Report& r) { return r.report.valid(); });
 }
 

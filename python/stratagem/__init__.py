@@ -77,7 +77,8 @@ def check(strategy: Union[Strategy, PathLike], trajectory: Union[Plan, PathLike]
           package_paths: Sequence[PathLike] = ()) -> Report:
     """Checks a plan or a trajectory file against a strategy with the independent validator.
 
-    The report is truthy when valid; report.violation is the first violation found.
+    The report is truthy when valid; report.violation is the first violation found, and
+    report.margins how far inside its region every constraint stayed, sample by sample.
     """
     return _stratagem.check(strategy, trajectory, robot, scene, [Path(p) for p in package_paths])
 

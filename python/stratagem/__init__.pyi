@@ -113,6 +113,9 @@ class Report:
     def skipped(self) -> List[str]: ...
     @property
     def violation(self) -> Optional[Dict[str, Any]]: ...
+    @property
+    def margins(self) -> List[Dict[str, Any]]:
+        """Per constraint: {where, what, min, at, times, values} (m, rad; < 0 outside)."""
     def __bool__(self) -> bool: ...
 
 class Demonstration:

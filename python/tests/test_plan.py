@@ -104,3 +104,14 @@ def test_keyboard_interrupt_cancels_planning(data):
         stratagem.plan(data / "strategies/pour_in.yaml", planner="birrt", budget=budget)
     # cancelled through the termination condition, not run to the end of the budget
     assert time.monotonic() - began < budget / 2
+
+
+def test_the_report_gives_every_constraints_margins(planned, slide):
+    report = stratagem.check(slide, planned)
+    assert report.margins
+    for margin in report.margins:
+        assert margin["where"].startswith(("arc ", "node "))
+        assert margin["times"].dtype == np.float64
+        assert margin["times"].shape == margin["values"].shape
+        assert margin["min"] == pytest.approx(margin["values"].min())
+        assert margin["min"] >= -1e-4  # a valid plan: inside, up to the validator's tolerance

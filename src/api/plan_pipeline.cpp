@@ -73,8 +73,10 @@ void writePlannedStrategy(const std::filesystem::path& file, const PlannedStrate
 }
 
 validation::ValidationReport checkTrajectory(const Problem& problem,
-                                             const validation::Trajectory& trajectory) {
-  return validation::validate(problem.expanded, problem.robot, problem.scene, trajectory);
+                                             const validation::Trajectory& trajectory,
+                                             const validation::ValidationOptions& options) {
+  return validation::validate(problem.expanded, problem.robot, problem.scene, trajectory,
+                              options);
 }
 
 validation::Trajectory trajectoryOf(const PlannedStrategy& planned, const Problem& problem) {

@@ -78,6 +78,7 @@ struct CheckOptions {
   std::optional<std::filesystem::path> scene;        ///< scene; the strategy's when unset
   std::vector<std::filesystem::path> package_paths;  ///< where package:// URIs resolve
   bool json = false;                                 ///< print JSON instead of text
+  bool margins = false;  ///< also each constraint's smallest margin and when
 };
 
 /// `stratagem check`: validates a trajectory against a strategy (exit 1 at the first violation).

@@ -102,14 +102,19 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& options) {
       "contact_depth within its span only; object poses the trajectory records must agree. Force\n"
       "and torque constraints cannot be checked offline and are listed as skipped. Exit 0 when\n"
       "valid; exit 1 and the first violation (time, constraint, by how much); exit 2 on bad\n"
-      "input. Robot and scene default to the strategy's.\n\n"
-      "Example:\n  stratagem check data/strategies/pour_in.yaml pour_in.trajectory.json --json");
+      "input. Robot and scene default to the strategy's. With --margins, also how far inside its\n"
+      "region each constraint stayed at its closest (metres, radians for orientations; negative\n"
+      "outside), and when.\n\n"
+      "Examples:\n  stratagem check data/strategies/pour_in.yaml pour_in.trajectory.json --json\n"
+      "  stratagem check data/strategies/pour_in.yaml pour_in.trajectory.json --margins");
   cmd->add_option("STRATEGY", options.strategy, "Strategy YAML file")->required();
   cmd->add_option("TRAJECTORY", options.trajectory, "Trajectory JSON file")->required();
   cmd->add_option("--robot", options.robot, "Robot setup YAML (default: the strategy's)");
   cmd->add_option("--scene", options.scene, "Scene YAML (default: the strategy's)");
   cmd->add_flag("--json", options.json,
                 "Print {\"valid\", \"violation\", \"samples\", \"skipped\"} as JSON");
+  cmd->add_flag("--margins", options.margins,
+                "Also each constraint's smallest margin and its time (JSON: \"margins\")");
   addPackagePaths(cmd, options.package_paths);
   return cmd;
 }

@@ -1,5 +1,6 @@
 #include "stratagem/constraints/angle_box_region.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -58,6 +59,18 @@ void AngleBoxRegion::doError(const ConstVectorRef& value, VectorRef error,
     error[i] = excess(i, value[i]);
     if (error[i] != 0) derivative(i, i) = 1;
   }
+}
+
+double AngleBoxRegion::doDepth(const ConstVectorRef& value) const {
+  double depth = infinityOf<double>();
+  for (Eigen::Index i = 0; i < value.size(); ++i) {
+    const double width = max_[i] - min_[i];
+    if (width >= kTwoPi) continue;
+    double offset = std::fmod(value[i] - min_[i], kTwoPi);  // angle from min, in [0, 2 pi)
+    if (offset < 0) offset += kTwoPi;
+    depth = std::min({depth, offset, width - offset});
+  }
+  return depth;
 }
 
 void AngleBoxRegion::doClosestPoint(const ConstVectorRef& value, VectorRef closest) const {

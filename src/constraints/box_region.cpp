@@ -1,5 +1,6 @@
 #include "stratagem/constraints/box_region.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -51,6 +52,14 @@ void BoxRegion::doError(const ConstVectorRef& value, VectorRef error, MatrixRef 
     error[i] = value[i] - std::clamp(value[i], min_[i], max_[i]);
     derivative(i, i) = 1 - detail::clampSlope(value[i], min_[i], max_[i]);
   }
+}
+
+double BoxRegion::doDepth(const ConstVectorRef& value) const {
+  double depth = infinityOf<double>();
+  for (Eigen::Index i = 0; i < value.size(); ++i) {
+    depth = std::min({depth, value[i] - min_[i], max_[i] - value[i]});
+  }
+  return depth;
 }
 
 void BoxRegion::doClosestPoint(const ConstVectorRef& value, VectorRef closest) const {

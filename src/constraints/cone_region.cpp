@@ -1,5 +1,6 @@
 #include "stratagem/constraints/cone_region.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry.h"
@@ -126,6 +127,21 @@ void ConeRegion::doError(const ConstVectorRef& value, VectorRef error, MatrixRef
   const Eigen::Vector3d v = value;
   const detail::Meridian m = detail::meridianOf(v);
   detail::liftError(v, m, project(m.rho, m.z), error, derivative);
+}
+
+double ConeRegion::doDepth(const ConstVectorRef& value) const {
+  // In the meridian plane: the distance to each bounding ray from the apex (the axis and its
+  // opposite bound nothing), and to each bounding height.
+  const detail::Meridian m = detail::meridianOf(value);
+  const double length = std::hypot(m.rho, m.z);
+  const double theta = std::atan2(m.rho, m.z);
+  const auto toRay = [&](double angle) {
+    const double apart = std::abs(theta - angle);
+    return apart >= kPi / 2 ? length : length * std::sin(apart);
+  };
+  const double inner = half_angle_.lo > 0 ? toRay(half_angle_.lo) : infinityOf<double>();
+  const double outer = half_angle_.hi < kPi ? toRay(half_angle_.hi) : infinityOf<double>();
+  return std::min({inner, outer, m.z - z_.lo, z_.hi - m.z});
 }
 
 void ConeRegion::doClosestPoint(const ConstVectorRef& value, VectorRef closest) const {

@@ -1,5 +1,6 @@
 #include "stratagem/constraints/cylinder_region.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry.h"
@@ -42,6 +43,12 @@ void CylinderRegion::doError(const ConstVectorRef& value, VectorRef error,
                       detail::clampSlope(m.z, z_.lo, z_.hi))
           .asDiagonal()};
   detail::liftError(v, m, p, error, derivative);
+}
+
+double CylinderRegion::doDepth(const ConstVectorRef& value) const {
+  const double rho = std::hypot(value[0], value[1]);
+  const double inner = radius_.lo > 0 ? rho - radius_.lo : infinityOf<double>();
+  return std::min({radius_.hi - rho, inner, value[2] - z_.lo, z_.hi - value[2]});
 }
 
 void CylinderRegion::doClosestPoint(const ConstVectorRef& value, VectorRef closest) const {

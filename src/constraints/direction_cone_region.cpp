@@ -1,5 +1,6 @@
 #include "stratagem/constraints/direction_cone_region.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry.h"
@@ -45,6 +46,13 @@ void DirectionConeRegion::doError(const ConstVectorRef& value, VectorRef error,
   const Eigen::RowVector3d slope =
       Eigen::RowVector3d(m.z * m.radial.x(), m.z * m.radial.y(), -m.rho) / norm2;
   if (slope.allFinite()) derivative = slope;
+}
+
+double DirectionConeRegion::doDepth(const ConstVectorRef& value) const {
+  const double theta = polarAngle(detail::meridianOf(value));
+  const double inner = half_angle_.lo > 0 ? theta - half_angle_.lo : infinityOf<double>();
+  const double outer = half_angle_.hi < kPi ? half_angle_.hi - theta : infinityOf<double>();
+  return std::min(inner, outer);
 }
 
 void DirectionConeRegion::doClosestPoint(const ConstVectorRef& value, VectorRef closest) const {

@@ -1,5 +1,6 @@
 #include "stratagem/constraints/region.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -56,6 +57,15 @@ const SamplingBounds* Region::boundsFor(const SamplingBounds& bounds) const {
 bool Region::contains(const ConstVectorRef& value) const {
   checkValue(value);
   return doContains(value);
+}
+
+double Region::margin(const ConstVectorRef& value) const {
+  checkValue(value);
+  if (doContains(value)) return std::max(0.0, doDepth(value));
+  Eigen::VectorXd e(errorDimension());
+  Eigen::MatrixXd derivative(errorDimension(), dimension());
+  doError(value, e, derivative);
+  return -e.norm();
 }
 
 void Region::error(const ConstVectorRef& value, VectorRef error, MatrixRef derivative) const {

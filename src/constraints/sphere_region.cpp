@@ -1,5 +1,6 @@
 #include "stratagem/constraints/sphere_region.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry.h"
@@ -46,6 +47,11 @@ void SphereRegion::doError(const ConstVectorRef& value, VectorRef error,
   const Eigen::Vector3d v = value;
   const detail::Meridian m = detail::meridianOf(v);
   detail::liftError(v, m, project(radius_, m), error, derivative);
+}
+
+double SphereRegion::doDepth(const ConstVectorRef& value) const {
+  const double r = value.norm();
+  return std::min(radius_.hi - r, radius_.lo > 0 ? r - radius_.lo : infinityOf<double>());
 }
 
 void SphereRegion::doClosestPoint(const ConstVectorRef& value, VectorRef closest) const {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "stratagem/constraints/domain_constraint.h"
 #include "stratagem/core/error.h"
@@ -463,15 +465,33 @@ class SampleChecker {
                                            const constraints::EvaluationContext& context) {
     Eigen::VectorXd value(c.constraint.dimension());
     Eigen::VectorXd error(c.constraint.errorDimension());
-    if (c.constraint.evaluate(robot_, data_, context, workspace_, value, error) ||
-        error.norm() <= options_.constraint_tolerance)
-      return std::nullopt;
+    const bool holds = c.constraint.evaluate(robot_, data_, context, workspace_, value, error);
+    if (options_.record_margins) recordMargin(t, span, c, value);
+    if (holds || error.norm() <= options_.constraint_tolerance) return std::nullopt;
     return Violation{ViolationKind::kConstraint, t, span.where, c.what, error.norm()};
   }
 
+  /// Adds the margin of `c` at t to its series (one per span and constraint, whatever the world).
+  void recordMargin(double t, const Span& span, const CheckedConstraint& c,
+                    const Eigen::VectorXd& value) {
+    const auto key = std::make_pair(span.where, c.what);
+    auto [it, added] = margin_index_.try_emplace(key, margins_.size());
+    if (added) margins_.push_back({span.where, c.what, {}, {}});
+    ConstraintMargin& series = margins_[it->second];
+    series.times.push_back(t);
+    series.values.push_back(c.constraint.region().margin(value));
+  }
+
+ public:
+  /// The margins recorded (ValidationOptions::record_margins), in the order first met.
+  std::vector<ConstraintMargin> takeMargins() { return std::move(margins_); }
+
+ private:
   const robot::RobotModel& robot_;
   robot::RobotData data_;
   constraints::ConstraintWorkspace workspace_;
+  std::vector<ConstraintMargin> margins_;
+  std::map<std::pair<std::string, std::string>, std::size_t> margin_index_;
   const std::vector<World>& worlds_;
   const std::vector<ContactSpan>& contacts_;
   ValidationOptions options_;
@@ -573,6 +593,17 @@ std::string toString(ViolationKind kind) {
   return "unknown";
 }
 
+double ConstraintMargin::minimum() const {
+  return values.empty() ? std::numeric_limits<double>::infinity()
+                        : *std::min_element(values.begin(), values.end());
+}
+
+double ConstraintMargin::timeOfMinimum() const {
+  if (values.empty()) return 0;
+  return times[static_cast<std::size_t>(std::min_element(values.begin(), values.end()) -
+                                        values.begin())];
+}
+
 ValidationReport validate(const strategy::StrategyGraph& strategy, const robot::RobotModel& robot,
                           const robot::Scene& scene, const Trajectory& trajectory,
                           const ValidationOptions& options) {
@@ -595,10 +626,11 @@ ValidationReport validate(const strategy::StrategyGraph& strategy, const robot::
         checker.check(t, q, report.samples > 0 ? &previous : nullptr, t - previous_t);
     ++report.samples;
     if (!report.violation) report.violation = velocities.checkUpTo(t);
-    if (report.violation) return report;
+    if (report.violation) break;
     previous = q;
     previous_t = t;
   }
+  report.margins = checker.takeMargins();
   return report;
 }
 

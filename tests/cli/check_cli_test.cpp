@@ -75,6 +75,25 @@ TEST_F(CheckCliTest, StationaryTrajectoryIsValid) {
   EXPECT_NE(text.out.find("valid"), std::string::npos);
 }
 
+TEST_F(CheckCliTest, MarginsGiveEachConstraintsClosestApproach) {
+  const Json tilting = withPoint(stationary(2.0), 1.0, 20, 0.05);  // the right shoulder
+  const RunResult run = check(tilting, "--json --margins");
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const Json margins = Json::parse(run.out).at("margins");
+  ASSERT_EQ(margins.size(), 1u);
+  EXPECT_EQ(margins[0].at("where"), "arc start -> end");
+  const double min = margins[0].at("min").get<double>();
+  EXPECT_GT(min, 0);
+  EXPECT_LT(min, 10 * 3.141592653589793 / 180);
+  EXPECT_GE(margins[0].at("at").get<double>(), 0);
+  EXPECT_LE(margins[0].at("at").get<double>(), 2);
+  EXPECT_GT(margins[0].at("samples").get<int>(), 2);
+  const RunResult text = check(tilting, "--margins");
+  EXPECT_NE(text.out.find("smallest margin"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("arc start -> end"), std::string::npos) << text.out;
+  EXPECT_FALSE(Json::parse(check(tilting, "--json").out).contains("margins"));
+}
+
 TEST_F(CheckCliTest, NodeOutsideItsWindowExitsOne) {
   const RunResult run = check(stationary(6.0), "--json");
   ASSERT_EQ(run.exit_code, 1) << run.err;

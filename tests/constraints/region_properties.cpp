@@ -209,6 +209,30 @@ void checkNoAllocation(const RegionCase& c, Rng& rng) {
   EXPECT_EQ(after, before) << "allocations in region calls (" << inside << volume << ")";
 }
 
+/// Margins: minus the error norm outside; inside, >= 0 and, for regions in Euclidean space, a
+/// radius of a ball around the value that stays inside (a random direction checked per sample).
+void checkMargin(const RegionCase& c, Rng& rng, const std::vector<Value>& samples) {
+  const Region& region = *c.region;
+  for (int i = 0; i < kValues; ++i) {
+    const Value v = c.draw_value(rng);
+    if (region.contains(v)) continue;
+    Value e(region.errorDimension());
+    Eigen::MatrixXd d(region.errorDimension(), region.dimension());
+    region.error(v, e, d);
+    EXPECT_NEAR(region.margin(v), -e.norm(), 1e-12) << v.transpose();
+  }
+  const bool euclidean = c.point_like && !c.distance;
+  for (const Value& v : samples) {
+    const double margin = region.margin(v);
+    ASSERT_GE(margin, 0) << v.transpose();
+    if (!euclidean || !std::isfinite(margin)) continue;
+    Value direction = Value::NullaryExpr(v.size(), [&] { return rng.normal(); });
+    direction.normalize();
+    EXPECT_TRUE(region.contains(v + 0.999 * margin * direction))
+        << v.transpose() << " margin " << margin;
+  }
+}
+
 }  // namespace
 
 Value uniformInBox(Rng& rng, const Value& lo, const Value& hi) {
@@ -236,6 +260,7 @@ void checkRegionProperties(const RegionCase& c, Rng& rng) {
   checkUniformity(c, rng, samples, inside);
   checkDerivative(c, rng);
   checkNoAllocation(c, rng);
+  checkMargin(c, rng, samples);
 }
 
 void checkFiniteAt(const Region& region, const Value& value) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "stratagem/core/error.h"
+#include "stratagem/core/pose.h"
 #include "stratagem/core/rng.h"
 #include "stratagem/robot/collision.h"
 #include "stratagem/robot/kinematics.h"
@@ -54,6 +55,34 @@ TEST_F(ValidatorTest, PointOutsideTheRegionViolatesTheArc) {
   EXPECT_LT(report.violation->time, 1.0);
   EXPECT_GT(report.violation->amount, 0.0);
   EXPECT_LT(report.violation->amount, 0.01);  // found within one dense step of the boundary
+}
+
+TEST_F(ValidatorTest, MarginsSayHowFarInsideEachConstraintStayed) {
+  validation::ValidationOptions options;
+  options.record_margins = true;
+  const auto still = validation::validate(strategy_, robot_, scene_, trajectory_, options);
+  ASSERT_TRUE(still.valid());
+  ASSERT_EQ(still.margins.size(), 2u);
+  const validation::ConstraintMargin& box = still.margins[0];
+  EXPECT_EQ(box.where, "arc start -> mid");
+  ASSERT_EQ(box.times.size(), box.values.size());
+  ASSERT_FALSE(box.values.empty());
+  for (const double m : box.values) EXPECT_NEAR(m, 0.05, 1e-9);  // the Cup at the box's centre
+  const validation::ConstraintMargin& upright = still.margins[1];
+  EXPECT_EQ(upright.where, "node mid");
+  ASSERT_EQ(upright.times, std::vector<double>{2.0});
+  EXPECT_GT(upright.minimum(), 0);
+  EXPECT_LE(upright.minimum(), degToRad(10) + 1e-12);
+  // Moved out of the box: the margin falls to minus the violation's amount where it is found.
+  trajectory_.points[1].q[20] += 0.4;
+  const auto moved = validation::validate(strategy_, robot_, scene_, trajectory_, options);
+  ASSERT_FALSE(moved.valid());
+  const validation::ConstraintMargin& left = moved.margins[0];
+  EXPECT_NEAR(left.values.back(), -moved.violation->amount, 1e-12);
+  EXPECT_EQ(left.timeOfMinimum(), moved.violation->time);
+  EXPECT_LT(left.values.front(), 0.05 + 1e-9);
+  // Not asked for, none are recorded.
+  EXPECT_TRUE(validation::validate(strategy_, robot_, scene_, trajectory_).margins.empty());
 }
 
 TEST_F(ValidatorTest, DenseSamplesRespectTheStepBound) {

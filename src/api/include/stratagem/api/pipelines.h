@@ -59,7 +59,8 @@ void writePlannedStrategy(const std::filesystem::path& file, const PlannedStrate
 
 /// The independent check of a trajectory against the problem's expanded strategy.
 validation::ValidationReport checkTrajectory(const Problem& problem,
-                                             const validation::Trajectory& trajectory);
+                                             const validation::Trajectory& trajectory,
+                                             const validation::ValidationOptions& options = {});
 
 /// The trajectory of a solved plan as the validator reads it (the path, its node times and
 /// object poses). UsageError when unsolved.

@@ -27,6 +27,7 @@ class CylinderRegion final : public Region {
   bool doContains(const ConstVectorRef& value) const override;
   void doError(const ConstVectorRef& value, VectorRef error, MatrixRef derivative) const override;
   void doClosestPoint(const ConstVectorRef& value, VectorRef closest) const override;
+  double doDepth(const ConstVectorRef& value) const override;
   bool doSample(Rng& rng, const SamplingBounds* bounds, VectorRef value) const override;
   double doVolume(const SamplingBounds* bounds) const override;
 

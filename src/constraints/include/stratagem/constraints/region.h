@@ -77,6 +77,11 @@ class Region {
   /// respect to value, derivative (errorDimension() x dimension()), zero inside. Where the
   /// derivative is undefined (a region's centre, axis or apex) both stay finite.
   void error(const ConstVectorRef& value, VectorRef error, MatrixRef derivative) const;
+  /// How far value is inside the region: the distance to its boundary inside (a lower bound
+  /// where the boundary is curved in the value's meridian plane: cones), minus the error norm
+  /// outside; in the value's units (radians for direction cones and angle boxes), +infinity
+  /// inside a region without a boundary in reach (a box with no finite bound). Allocates.
+  double margin(const ConstVectorRef& value) const;
   /// Writes the point of the region closest to value (dimension()); value itself inside. Where
   /// several points are closest (a centre or axis), the one towards +x is taken.
   void closestPoint(const ConstVectorRef& value, VectorRef closest) const;
@@ -106,6 +111,8 @@ class Region {
   virtual void doError(const ConstVectorRef& value, VectorRef error,
                        MatrixRef derivative) const = 0;
   virtual void doClosestPoint(const ConstVectorRef& value, VectorRef closest) const = 0;
+  /// The distance from value, inside the region, to its boundary (>= 0).
+  virtual double doDepth(const ConstVectorRef& value) const = 0;
   /// bounds is null for a bounded region.
   virtual bool doSample(Rng& rng, const SamplingBounds* bounds, VectorRef value) const = 0;
   /// bounds is null for a bounded region.

@@ -41,6 +41,8 @@ struct ValidationOptions {
   /// Most a recorded object pose may differ from the derived one: metres of position plus
   /// radians of rotation.
   double object_pose_tolerance = 1e-6;
+  /// Record every constraint's margin at every sample (ValidationReport::margins).
+  bool record_margins = false;
 };
 
 /// What a violation is about.
@@ -74,11 +76,28 @@ struct Violation {
   double amount = 0;
 };
 
+/// How far inside its region one constraint of an arc or node stayed, sample by sample:
+/// constraints::Region::margin, positive inside (the distance to the boundary), negative outside
+/// (minus the error norm); metres, or radians for orientations.
+struct ConstraintMargin {
+  std::string where;           ///< "arc A -> B" or "node N", as a violation names it
+  std::string what;            ///< the constraint in short form, as a violation names it
+  std::vector<double> times;   ///< the samples in its span, seconds
+  std::vector<double> values;  ///< its margin at each
+  /// The smallest margin (+infinity without samples).
+  double minimum() const;
+  /// The time of the smallest margin (0 without samples).
+  double timeOfMinimum() const;
+};
+
 /// The result of a check.
 struct ValidationReport {
   std::optional<Violation> violation;  ///< the first violation, none when valid
   int samples = 0;                     ///< configurations checked
   std::vector<std::string> skipped;    ///< constraints that cannot be checked offline
+  /// With ValidationOptions::record_margins, each constraint's margins over the samples checked
+  /// (up to the violation, if any).
+  std::vector<ConstraintMargin> margins;
   /// Whether nothing is violated.
   bool valid() const { return !violation.has_value(); }
 };
