@@ -7,11 +7,11 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <signal.h>
+
 #include <atomic>
-#include <chrono>
 #include <exception>
 #include <filesystem>
-#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -82,9 +82,9 @@ Matrix poseMatrix(const Eigen::Isometry3d& pose) { return pose.matrix(); }
 
 /// The problem of a plan or check: the strategy with the robot and scene given (objects or
 /// files) or the strategy's defaults.
-std::shared_ptr<const api::Problem> problemOf(const StrategyArg& strategy, const RobotArg& robot,
-                                              const SceneArg& scene,
-                                              const std::vector<Path>& package_paths) {
+std::shared_ptr<const api::Problem> buildProblem(const StrategyArg& strategy, const RobotArg& robot,
+                                                 const SceneArg& scene,
+                                                 const std::vector<Path>& package_paths) {
   strategy::StrategyGraph graph = std::holds_alternative<Strategy>(strategy)
                                       ? *std::get<Strategy>(strategy).graph
                                       : strategy::loadStrategy(std::get<Path>(strategy));
@@ -103,29 +103,84 @@ std::shared_ptr<const api::Problem> problemOf(const StrategyArg& strategy, const
       api::makeProblem(std::move(graph), std::move(model), std::move(world), package_paths));
 }
 
-/// Runs `work(cancel)` with the GIL released on a worker thread, while this thread waits and
-/// lets Python's signal handlers run: a KeyboardInterrupt sets the cancel flag, waits for the
-/// work to stop and is raised. Exceptions of the work are rethrown here.
+/// The last problem made from loaded objects alone, with the objects it was made from (held,
+/// so their addresses stay theirs): a script that plans the same objects again and again
+/// (seeds, parameters) builds the problem once. The objects are immutable.
+struct ProblemCache {
+  std::shared_ptr<const strategy::StrategyGraph> strategy;
+  std::shared_ptr<const robot::RobotModel> robot;
+  std::shared_ptr<const robot::Scene> scene;
+  std::shared_ptr<const api::Problem> problem;
+};
+
+/// buildProblem, through the cache when every argument is a loaded object.
+std::shared_ptr<const api::Problem> problemOf(const StrategyArg& strategy, const RobotArg& robot,
+                                              const SceneArg& scene,
+                                              const std::vector<Path>& package_paths) {
+  const bool loaded = std::holds_alternative<Strategy>(strategy) && robot &&
+                      std::holds_alternative<Robot>(*robot) && scene &&
+                      std::holds_alternative<Scene>(*scene);
+  if (!loaded) return buildProblem(strategy, robot, scene, package_paths);
+  static ProblemCache cache;  // guarded by the GIL
+  const auto& graph = std::get<Strategy>(strategy).graph;
+  const auto& model = std::get<Robot>(*robot).model;
+  const auto& world = std::get<Scene>(*scene).scene;
+  if (cache.strategy != graph || cache.robot != model || cache.scene != world) {
+    cache = {graph, model, world, buildProblem(strategy, robot, scene, package_paths)};
+  }
+  return cache.problem;
+}
+
+/// The cancel flag of the long call running on Python's main thread (null when none).
+std::atomic<std::atomic<bool>*> running_cancel{nullptr};
+
+/// SIGINT during a long call: cancel it (async-signal-safe: two lock-free atomics).
+extern "C" void cancelOnInterrupt(int /*signal*/) {
+  if (std::atomic<bool>* cancel = running_cancel.load()) cancel->store(true);
+}
+
+/// Whether this is Python's main thread (the one signal handlers run on).
+bool onMainThread() {
+  const py::module_ threading = py::module_::import("threading");
+  return threading.attr("current_thread")().is(threading.attr("main_thread")());
+}
+
+/// Runs `work(cancel)` with the GIL released. On Python's main thread, SIGINT (Ctrl-C) sets
+/// the cancel flag while it runs (the work stops through its termination condition) and
+/// KeyboardInterrupt is raised once it has stopped; Python's handler is back afterwards. On
+/// another thread, where Python delivers no signal, it just runs.
 template <typename Result, typename Work>
 Result cancellable(Work work) {
   std::atomic<bool> cancel{false};
-  std::future<Result> result = std::async(std::launch::async, [&] { return work(&cancel); });
-  constexpr auto kPoll = std::chrono::milliseconds(20);
-  while (true) {
-    {
-      py::gil_scoped_release released;
-      if (result.wait_for(kPoll) == std::future_status::ready) break;
-    }
-    if (PyErr_CheckSignals() != 0) {
-      cancel = true;
-      {
-        py::gil_scoped_release released;
-        result.wait();
-      }
-      throw py::error_already_set();
+  if (!onMainThread()) {
+    py::gil_scoped_release released;
+    return work(&cancel);
+  }
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // a Ctrl-C before the call
+  struct sigaction ours {};
+  struct sigaction previous {};
+  ours.sa_handler = cancelOnInterrupt;
+  sigemptyset(&ours.sa_mask);
+  running_cancel = &cancel;
+  sigaction(SIGINT, &ours, &previous);
+  std::optional<Result> result;
+  std::exception_ptr error;
+  {
+    py::gil_scoped_release released;
+    try {
+      result.emplace(work(&cancel));
+    } catch (...) {
+      error = std::current_exception();
     }
   }
-  return result.get();
+  sigaction(SIGINT, &previous, nullptr);
+  running_cancel = nullptr;
+  if (cancel) {
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
+  if (error) std::rethrow_exception(error);
+  return std::move(*result);
 }
 
 /// Sets the planner parameter `name` from a Python value (TypeError for an unknown name).

@@ -1,6 +1,7 @@
 """plan and check: numpy results, the CLI's plan for the same seed, cancellation, errors."""
-import _thread
 import json
+import os
+import signal
 import subprocess
 import threading
 import time
@@ -98,7 +99,7 @@ def test_an_unsolved_plan_is_returned_not_raised(data):
 
 def test_keyboard_interrupt_cancels_planning(data):
     budget = 60.0
-    threading.Timer(0.5, _thread.interrupt_main).start()
+    threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()  # as Ctrl-C does
     began = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
         stratagem.plan(data / "strategies/pour_in.yaml", planner="birrt", budget=budget)
