@@ -1,7 +1,5 @@
 // `stratagem bench`: the paper's experiments as a benchmark (Table II), ours beside the paper's.
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <optional>
 
@@ -80,29 +78,6 @@ experiments::BenchOptions runnerOptions(const BenchCommandOptions& options) {
   return runner;
 }
 
-/// Appends lines to a run log, each in one write (O_APPEND), so a kill cuts at most the last.
-class RunLog {
- public:
-  /// Opens `file`, emptied unless `keep`.
-  RunLog(const std::filesystem::path& file, bool keep) : file_(file) {
-    fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (keep ? 0 : O_TRUNC),
-                 0644);
-    if (fd_ < 0) throw InputError({file.string()}, "cannot write the run log");
-  }
-  ~RunLog() { ::close(fd_); }
-  RunLog(const RunLog&) = delete;
-  RunLog& operator=(const RunLog&) = delete;
-  /// Appends one line.
-  void append(const std::string& line) {
-    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
-      throw InputError({file_.string()}, "cannot append to the run log");
-  }
-
- private:
-  std::filesystem::path file_;
-  int fd_ = -1;
-};
-
 }  // namespace
 
 int runBench(const BenchCommandOptions& options) {
@@ -112,7 +87,7 @@ int runBench(const BenchCommandOptions& options) {
                                                    : options.suite),
       options.experiments, options.planners);
   const std::optional<std::filesystem::path> json = options.resume ? options.resume : options.json;
-  std::optional<RunLog> log;
+  std::optional<AppendOnlyFile> log;
   if (json) {
     const std::filesystem::path file = experiments::runLogOf(*json);
     if (options.resume) runner.done = experiments::readRunLog(suite, file);

@@ -65,4 +65,18 @@ void writeFileAtomically(const std::filesystem::path& file, std::string_view tex
   moveIntoPlace(temporary, file);
 }
 
+AppendOnlyFile::AppendOnlyFile(const std::filesystem::path& file, bool keep) : file_(file) {
+  fd_ =
+      ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (keep ? 0 : O_TRUNC), 0644);
+  if (fd_ < 0) throw InputError({file.string()}, "cannot write the run log");
+}
+
+AppendOnlyFile::~AppendOnlyFile() { ::close(fd_); }
+
+void AppendOnlyFile::append(std::string_view line) {
+  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
+    throw InputError({file_.string()}, "cannot append to the run log");
+  }
+}
+
 }  // namespace stratagem

@@ -22,4 +22,21 @@ std::filesystem::path temporaryPathBeside(const std::filesystem::path& file);
 /// fails; `temporary` is removed then.
 void moveIntoPlace(const std::filesystem::path& temporary, const std::filesystem::path& file);
 
+/// A log that only grows: each line appended in one write (O_APPEND), so a process killed midway
+/// cuts at most the line being written (bench's run log).
+class AppendOnlyFile {
+ public:
+  /// Opens `file`, emptied unless `keep`; InputError naming it when it cannot be opened.
+  AppendOnlyFile(const std::filesystem::path& file, bool keep);
+  ~AppendOnlyFile();
+  AppendOnlyFile(const AppendOnlyFile&) = delete;
+  AppendOnlyFile& operator=(const AppendOnlyFile&) = delete;
+  /// Appends `line` (with its newline) in one write; InputError when that fails.
+  void append(std::string_view line);
+
+ private:
+  std::filesystem::path file_;
+  int fd_ = -1;
+};
+
 }  // namespace stratagem
