@@ -3,10 +3,9 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,13 +16,12 @@
 #include "stratagem/core/error.h"
 #include "stratagem/core/file_output.h"
 #include "stratagem/demos/learn_eval.h"
+#include "stratagem/demos/learn_eval_report.h"
 #include "stratagem/learning/segmenter.h"
 #include "stratagem/robot/scene.h"
 
 namespace stratagem::cli {
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 /// Options of `stratagem learn-eval`.
 struct LearnEvalCommandOptions {
@@ -34,6 +32,8 @@ struct LearnEvalCommandOptions {
   std::vector<std::filesystem::path> package_paths;
   std::optional<std::filesystem::path> segmenter;  ///< the shipped one when unset
   std::optional<std::filesystem::path> json;
+  /// --resume: the JSON of an interrupted --seeds run, whose seed log holds the seeds finished.
+  std::optional<std::filesystem::path> resume;
   demos::LearnEvalOptions eval;
   std::vector<std::uint64_t> seeds;  ///< --seeds: one evaluation per seed (empty: --seed's)
   bool seed_given = false;           ///< whether --seed was given
@@ -53,6 +53,10 @@ void checkOptions(const LearnEvalCommandOptions& options) {
         demos::checkLearnEvalOptions(options.eval);
         if (options.seed_given && !options.seeds.empty())
           throw UsageError("learn-eval: give --seed or --seeds, not both");
+        if (options.json && options.resume)
+          throw UsageError("learn-eval: give --json or --resume, not both");
+        if (options.resume && options.seeds.empty())
+          throw UsageError("learn-eval: --resume continues a --seeds run: give its --seeds");
       },
       "learn-eval options");
 }
@@ -117,90 +121,6 @@ void printSeedTables(const demos::LearnEvalSeedsResult& result, const std::strin
   printRows(rows, seeds);
 }
 
-Json matchJson(const demos::ConstraintMatch& match) {
-  Json json{{"where", match.where}, {"truth", match.truth}, {"allowance", match.allowance}};
-  if (match.learned.empty()) {
-    json["learned"] = nullptr;
-    return json;
-  }
-  json["learned"] = match.learned;
-  json["iou"] = match.overlap.iou;
-  json["volume_ratio"] = match.overlap.volume_ratio;
-  json["learned_volume"] = match.overlap.learned_volume;
-  json["true_volume"] = match.overlap.true_volume;
-  return json;
-}
-
-Json rowJson(const demos::LearnEvalRow& row) {
-  Json matches = Json::array();
-  for (const demos::ConstraintMatch& match : row.matches) matches.push_back(matchJson(match));
-  return Json{{"train", row.train},
-              {"nodes", row.nodes},
-              {"true_nodes", row.true_nodes},
-              {"node_map", row.node_map},
-              {"keyframes",
-               {{"f1", row.keyframes.f1},
-                {"precision", row.keyframes.precision},
-                {"recall", row.keyframes.recall},
-                {"matched", row.keyframes.matched},
-                {"detected", row.detected},
-                {"true", row.true_keyframes},
-                {"timing_error_s", row.timing_error_s}}},
-              {"regions",
-               {{"matched", row.matched},
-                {"true_constraints", row.matches.size()},
-                {"mean_iou", row.mean_iou},
-                {"volume_ratio", row.volume_ratio},
-                {"mean_allowance", row.mean_allowance},
-                {"constraints", matches}}},
-              {"coverage",
-               {{"share", row.coverage},
-                {"samples", row.coverage_samples},
-                {"inside", row.coverage_inside},
-                {"skipped_demos", row.coverage_skipped}}},
-              {"planning",
-               {{"scenes", row.scenes},
-                {"planned", row.planned},
-                {"satisfied", row.satisfied},
-                {"planned_lower95", row.planned_lower95},
-                {"satisfied_lower95", row.satisfied_lower95},
-                {"note", row.plan_note},
-                {"outcomes", row.plan_outcomes}}},
-              {"learning_s", row.learning_s}};
-}
-
-/// One evaluation as the top level of stratagem.learn-eval/1.
-Json resultJson(const demos::LearnEvalResult& result, std::uint64_t seed, const std::string& name) {
-  Json rows = Json::array();
-  for (const demos::LearnEvalRow& row : result.rows) rows.push_back(rowJson(row));
-  return Json{{"format", "stratagem.learn-eval/1"},
-              {"strategy", name},
-              {"seed", seed},
-              {"generated", result.generated},
-              {"held_out", result.held_out},
-              {"generation_s", result.generation_s},
-              {"rows", rows}};
-}
-
-/// Every seed's evaluation (as resultJson) and the worst rows, each with its seed.
-Json seedsJson(const demos::LearnEvalSeedsResult& result, const std::string& name) {
-  Json seeds = Json::array();
-  for (const demos::LearnEvalSeedRun& run : result.runs)
-    seeds.push_back(resultJson(run.result, run.seed, name));
-  Json worst = Json::array();
-  for (const demos::LearnEvalWorstRow& row : result.worst) {
-    Json json{{"seed", row.seed}};
-    json.update(rowJson(row.row));
-    worst.push_back(json);
-  }
-  return Json{
-      {"format", "stratagem.learn-eval/1"}, {"strategy", name}, {"seeds", seeds}, {"worst", worst}};
-}
-
-void writeJson(const Json& json, const std::filesystem::path& path) {
-  writeFileAtomically(path, json.dump(2) + "\n");
-}
-
 robot::Scene planSceneOf(const LearnEvalCommandOptions& options, const api::Problem& files) {
   if (!options.plan_scene && files.loaded.scene.empty())
     throw InputError({options.strategy.string()}, "the strategy names no scene to plan in",
@@ -210,7 +130,16 @@ robot::Scene planSceneOf(const LearnEvalCommandOptions& options, const api::Prob
   return scene;
 }
 
-int runLearnEval(const LearnEvalCommandOptions& options) {
+/// What an interrupted run says: what finished and how to go on.
+int interrupted(const demos::LearnEvalSeedsResult& result,
+                const std::optional<std::filesystem::path>& json) {
+  std::cout << fmt::format(
+      "interrupted: {} seed(s) finished{}\n", result.runs.size(),
+      json ? fmt::format("; the others are evaluated with --resume {}", json->string()) : "");
+  return kExitInterrupted;
+}
+
+int runLearnEval(LearnEvalCommandOptions options) {
   checkOptions(options);
   const api::Problem files =
       api::loadProblem(options.strategy, options.robot, options.scene, options.package_paths);
@@ -218,21 +147,34 @@ int runLearnEval(const LearnEvalCommandOptions& options) {
   const learning::SegmenterModel segmenter =
       learning::loadSegmenter(options.segmenter.value_or(api::defaultSegmenter()));
   const std::string& name = files.loaded.name;
+  const InterruptGuard guard;
+  options.eval.cancel = guard.flag();
   if (options.seeds.empty()) {
     const demos::LearnEvalResult result =
         demos::evaluateLearning(files.expanded, files.robot, files.scene, plan_scene, segmenter,
                                 options.eval, showProgress);
     clearProgressLine();
+    if (guard.interrupted()) return interrupted({}, {});
     printTable(result, name);
-    if (options.json) writeJson(resultJson(result, options.eval.seed, name), *options.json);
+    if (options.json) {
+      writeFileAtomically(*options.json, demos::learnEvalJson(result, options.eval.seed, name));
+    }
     return kExitOk;
   }
-  const demos::LearnEvalSeedsResult result =
-      demos::evaluateLearningSeeds(files.expanded, files.robot, files.scene, plan_scene, segmenter,
-                                   options.eval, options.seeds, showProgress);
+  const std::optional<std::filesystem::path> json = options.resume ? options.resume : options.json;
+  std::vector<demos::LearnEvalSeedRun> done;
+  if (options.resume) done = demos::readSeedLog(demos::seedLogOf(*options.resume), name);
+  std::optional<AppendOnlyFile> log;
+  if (json) log.emplace(demos::seedLogOf(*json), options.resume.has_value());
+  const demos::LearnEvalSeedsResult result = demos::evaluateLearningSeeds(
+      files.expanded, files.robot, files.scene, plan_scene, segmenter, options.eval, options.seeds,
+      showProgress, done, [&](const demos::LearnEvalSeedRun& run) {
+        if (log) log->append(demos::seedLogLine(run, name));
+      });
   clearProgressLine();
+  if (result.interrupted) return interrupted(result, json);
   printSeedTables(result, name);
-  if (options.json) writeJson(seedsJson(result, name), *options.json);
+  if (json) writeFileAtomically(*json, demos::learnEvalSeedsJson(result, name));
   return kExitOk;
 }
 
@@ -258,8 +200,9 @@ RegisteredCommand addLearnEval(CLI::App& app) {
       "strategy plans and the plan satisfies the TRUE strategy (plan_ok, as `check`, with the\n"
       "lower end of its exact 95% Clopper-Pearson interval); the alignment and learning time.\n"
       "--seeds A,B,... repeats it all per seed and adds the worst row per training count (fewest\n"
-      "plan_ok, then lowest coverage); it excludes --seed.\n"
-      "Exit 0 when evaluated, 2 on bad input.\n\n"
+      "plan_ok, then lowest coverage); it excludes --seed. Ctrl-C (SIGINT, SIGTERM) stops it,\n"
+      "keeping the seeds finished in the seed log; --resume FILE evaluates the rest.\n"
+      "Exit 0 when evaluated, 2 on bad input, 130 when interrupted.\n\n"
       "Example:\n"
       "  stratagem learn-eval data/strategies/pour_in.yaml --scene data/scenes/kitchen_demo.yaml "
       "--plan-scene data/scenes/kitchen.yaml --train 1,3,5,10 --seeds 1,2,3 --json eval.json\n"
@@ -305,7 +248,12 @@ RegisteredCommand addLearnEval(CLI::App& app) {
   addLearningChoices(cmd, e.learning, e.alignment);
   addPlacementChoices(cmd,
                       e.generator);  // the demonstrations' (task area, grasp yaw: new scenes' too)
-  cmd->add_option("--json", options->json, "Write stratagem.learn-eval/1 JSON here");
+  cmd->add_option("--json", options->json,
+                  "Write stratagem.learn-eval/1 JSON here (with --seeds, each finished seed is "
+                  "also appended to JSON.seeds.jsonl as it ends)");
+  cmd->add_option("--resume", options->resume,
+                  "Resume the interrupted --seeds run whose --json was this file: the seeds its "
+                  "seed log holds are kept, the others evaluated (same --seeds and options)");
   addPlannerParameters(cmd, e.parameters);
   cmd->add_option("--package-path", options->package_paths,
                   "Folder where package://NAME/... resolves as FOLDER/NAME/... (repeatable)");

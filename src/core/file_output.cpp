@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 #include "stratagem/core/error.h"
@@ -76,6 +77,26 @@ AppendOnlyFile::~AppendOnlyFile() { ::close(fd_); }
 void AppendOnlyFile::append(std::string_view line) {
   if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
     throw InputError({file_.string()}, "cannot append to the run log");
+  }
+}
+
+void readAppendedLines(const std::filesystem::path& file, std::string_view what,
+                       const std::function<void(const std::string&, const SourceLocation&)>& read) {
+  std::ifstream in(file);
+  if (!in) throw InputError({file.string()}, "cannot read the " + std::string(what));
+  std::string text;
+  int number = 0;
+  while (std::getline(in, text)) {
+    ++number;
+    const SourceLocation where{file.string(), number, 0};
+    try {
+      read(text, where);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      if (in.eof()) break;  // the last line, without its newline: cut short by an interruption
+      throw InputError(where, "not a line of the " + std::string(what) + ": " + e.what());
+    }
   }
 }
 

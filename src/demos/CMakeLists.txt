@@ -5,4 +5,4 @@ stratagem_module(demos
   SOURCES ${demos_sources}
   PUBLIC_DEPS stratagem::planning stratagem::learning stratagem::robot stratagem::strategy
               stratagem::core
-  PRIVATE_DEPS stratagem::validation fmt::fmt)
+  PRIVATE_DEPS stratagem::validation fmt::fmt nlohmann_json::nlohmann_json)

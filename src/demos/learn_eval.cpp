@@ -262,8 +262,9 @@ void scorePlanning(const Context& context, const std::vector<robot::Scene>& scen
     const Eigen::VectorXd start = robot::startConfiguration(context.robot, scenes[s]);
     planning::Plan plan;
     try {
-      plan = planning::planStrategy(context.robot, scenes[s], row.learned, start, plan_options,
-                                    Termination::timeBudget(context.options.budget_s));
+      plan = planning::planStrategy(
+          context.robot, scenes[s], row.learned, start, plan_options,
+          Termination::timeBudget(context.options.budget_s).withCancelFlag(context.options.cancel));
     } catch (const InputError& e) {
       if (row.plan_note.empty()) row.plan_note = e.what();
       row.plan_outcomes.push_back(std::string("refused: ") + e.what());
@@ -429,6 +430,7 @@ LearnEvalResult evaluateLearning(const strategy::StrategyGraph& truth,
   DemoGenOptions generator = options.generator;
   generator.count = most + options.held_out;
   generator.seed = options.seed;
+  generator.cancel = options.cancel;
   const std::vector<Demonstration> demos = generateDemonstrations(
       robot, demo_scene, truth, generator,
       [&](const DemoProgress& p) { context.report("generating", 0, p.demo, p.count); });
@@ -453,16 +455,39 @@ LearnEvalSeedsResult evaluateLearningSeeds(
     const strategy::StrategyGraph& truth, const robot::RobotModel& robot,
     const robot::Scene& demo_scene, const robot::Scene& plan_scene,
     const learning::SegmenterModel& segmenter, const LearnEvalOptions& options,
-    const std::vector<std::uint64_t>& seeds, const LearnEvalCallback& progress) {
+    const std::vector<std::uint64_t>& seeds, const LearnEvalCallback& progress,
+    const std::vector<LearnEvalSeedRun>& done, const LearnEvalSeedCallback& finished) {
   if (seeds.empty()) throw UsageError("learn-eval: seeds must not be empty");
+  for (const LearnEvalSeedRun& run : done) {
+    if (run.result.rows.size() != options.train_counts.size())
+      throw UsageError("learn-eval: a finished seed has rows for other training counts");
+  }
+  const auto cancelled = [&] { return options.cancel != nullptr && options.cancel->load(); };
   LearnEvalSeedsResult result;
   for (const std::uint64_t seed : seeds) {
+    const auto earlier = std::find_if(
+        done.begin(), done.end(), [&](const LearnEvalSeedRun& run) { return run.seed == seed; });
+    if (earlier != done.end()) {
+      result.runs.push_back(*earlier);
+      continue;
+    }
+    if (cancelled()) break;
     LearnEvalOptions run = options;
     run.seed = seed;
-    result.runs.push_back(
-        {seed, evaluateLearning(truth, robot, demo_scene, plan_scene, segmenter, run, progress)});
+    try {
+      result.runs.push_back(
+          {seed, evaluateLearning(truth, robot, demo_scene, plan_scene, segmenter, run, progress)});
+    } catch (const InputError&) {
+      if (!cancelled()) throw;  // else: demonstrations abandoned midway
+    }
+    if (cancelled()) {
+      if (result.runs.size() > 0 && result.runs.back().seed == seed) result.runs.pop_back();
+      break;
+    }
+    if (finished) finished(result.runs.back());
   }
-  for (std::size_t k = 0; k < options.train_counts.size(); ++k) {
+  result.interrupted = cancelled();
+  for (std::size_t k = 0; k < options.train_counts.size() && !result.runs.empty(); ++k) {
     const LearnEvalSeedRun* worst = &result.runs.front();
     for (const LearnEvalSeedRun& run : result.runs)
       if (isWorse(run.result.rows[k], worst->result.rows[k])) worst = &run;

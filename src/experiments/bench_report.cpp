@@ -1,5 +1,7 @@
 #include "stratagem/experiments/bench_report.h"
 
+#include "stratagem/core/file_output.h"
+
 #include <fmt/format.h>
 #include <sys/utsname.h>
 
@@ -232,24 +234,10 @@ std::filesystem::path runLogOf(const std::filesystem::path& json) {
 }
 
 std::vector<RunOutcome> readRunLog(const Suite& suite, const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string()}, "cannot read the run log");
   std::vector<RunOutcome> runs;
-  std::string text;
-  int number = 0;
-  while (std::getline(in, text)) {
-    ++number;
-    const SourceLocation where{file.string(), number, 0};
-    const bool last = in.peek() == std::char_traits<char>::eof();
-    try {
-      if (auto run = runOfLine(suite, text, where)) runs.push_back(std::move(*run));
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {  // JSON, or a number that does not parse
-      if (last && in.eof()) break;       // a line the interruption cut short
-      throw InputError(where, std::string("not a run of the benchmark: ") + e.what());
-    }
-  }
+  readAppendedLines(file, "run log", [&](const std::string& text, const SourceLocation& where) {
+    if (auto run = runOfLine(suite, text, where)) runs.push_back(std::move(*run));
+  });
   return runs;
 }
 

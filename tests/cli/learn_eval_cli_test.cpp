@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -128,6 +130,54 @@ TEST(LearnEvalCliTest, SeedsGiveOneEvaluationEachAndTheWorstRow) {
   EXPECT_EQ(worst["planning"]["satisfied"], fewest);
   const std::uint64_t seed = worst["seed"];
   EXPECT_TRUE(seed == 3 || seed == 4) << seed;
+}
+
+/// `json` without the wall-clock figures, which differ from run to run.
+nlohmann::json withoutTimes(nlohmann::json json) {
+  for (nlohmann::json& seed : json["seeds"]) {
+    seed.erase("generation_s");
+    for (nlohmann::json& row : seed["rows"]) row.erase("learning_s");
+  }
+  for (nlohmann::json& row : json["worst"]) row.erase("learning_s");
+  return json;
+}
+
+TEST(LearnEvalCliTest, SigintKeepsTheSeedsFinishedAndResumeGivesTheUninterruptedResult) {
+  const TempDir dir;
+  const std::string options =
+      "' --train 1 --held-out 0 --scenes 1 --budget 5 --seeds 3,4 "
+      "--iou-samples 500 --allow-samples 200 --true-keyframes ";
+  const std::string whole = (dir.path() / "whole.json").string();
+  ASSERT_EQ(
+      runStratagem("learn-eval '" + kSequential + options + "--json '" + whole + "'").exit_code, 0);
+  // Interrupted as soon as the first seed is in the log.
+  const std::string part = (dir.path() / "part.json").string();
+  const std::string log = part + ".seeds.jsonl";
+  const std::string out = (dir.path() / "out").string();
+  const int status = std::system(("'" + std::string(STRATAGEM_EXE) + "' learn-eval '" +
+                                  kSequential + options + "--json '" + part + "' >'" + out +
+                                  "' 2>/dev/null & pid=$!; for i in $(seq 1200); do [ -s '" + log +
+                                  "' ] && break; sleep 0.05; done; kill -INT $pid; wait $pid")
+                                     .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130) << readFile(out);
+  EXPECT_NE(readFile(out).find("--resume " + part), std::string::npos) << readFile(out);
+  EXPECT_FALSE(std::filesystem::exists(part));  // no result of a part
+  const std::string logged = readFile(log);
+  EXPECT_EQ(std::count(logged.begin(), logged.end(), '\n'), 1);
+  const RunResult resumed =
+      runStratagem("learn-eval '" + kSequential + options + "--resume '" + part + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
+  EXPECT_EQ(withoutTimes(nlohmann::json::parse(readFile(part))),
+            withoutTimes(nlohmann::json::parse(readFile(whole))));
+  const std::string both = readFile(log);
+  EXPECT_EQ(std::count(both.begin(), both.end(), '\n'), 2);
+  // --resume is for --seeds runs, and not with --json.
+  EXPECT_EQ(runStratagem("learn-eval '" + kSequential + "' --resume '" + part + "'").exit_code, 2);
+  EXPECT_EQ(
+      runStratagem("learn-eval '" + kSequential + options + "--resume '" + part + "' --json x.json")
+          .exit_code,
+      2);
 }
 
 TEST(LearnEvalCliTest, BadInputExitsTwo) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "stratagem/core/error.h"
 #include "temp_dir.h"
@@ -93,6 +94,49 @@ TEST(FileOutputTest, TemporariesLieBesideTheFileAndDiffer) {
   EXPECT_EQ(a.parent_path(), "/some/dir");
   EXPECT_NE(a, b);
   EXPECT_EQ(a.filename().string().rfind(".out.svg.tmp-", 0), 0u);
+}
+
+}  // namespace
+}  // namespace stratagem
+
+namespace stratagem {
+namespace {
+
+/// Reads `file` as a log of integers, one per line.
+std::vector<int> readIntegers(const std::filesystem::path& file) {
+  std::vector<int> values;
+  readAppendedLines(file, "number log", [&](const std::string& line, const SourceLocation&) {
+    std::size_t used = 0;
+    const int value = std::stoi(line, &used);
+    if (used != line.size()) throw std::invalid_argument("trailing text");
+    values.push_back(value);
+  });
+  return values;
+}
+
+TEST(AppendOnlyFileTest, LinesAppendedAreReadBackAndALastLineCutShortIsSkipped) {
+  const test::TempDir dir;
+  const std::filesystem::path log = dir.path() / "numbers.jsonl";
+  {
+    AppendOnlyFile file(log, false);
+    file.append("1\n");
+    file.append("2\n");
+  }
+  {
+    AppendOnlyFile file(log, true);  // kept: appended to
+    file.append("3\n");
+    file.append("4x");  // a write cut short by a kill: no newline
+  }
+  EXPECT_EQ(readIntegers(log), (std::vector<int>{1, 2, 3}));
+  AppendOnlyFile(log, false).append("5\nbad\n6\n");  // emptied, then a broken middle line
+  try {
+    readIntegers(log);
+    FAIL() << "a broken line that is not the last was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_NE(std::string(e.what()).find("not a line of the number log"), std::string::npos);
+  }
+  EXPECT_THROW(readIntegers(dir.path() / "none.jsonl"), InputError);
 }
 
 }  // namespace

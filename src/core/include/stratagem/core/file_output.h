@@ -5,7 +5,11 @@
 /// midway, finds the old file or the whole new one, never a part of it.
 
 #include <filesystem>
+#include <functional>
+#include <string>
 #include <string_view>
+
+#include "stratagem/core/error.h"
 
 namespace stratagem {
 
@@ -38,5 +42,13 @@ class AppendOnlyFile {
   std::filesystem::path file_;
   int fd_ = -1;
 };
+
+/// Reads the lines an AppendOnlyFile wrote, calling `read(line, where)` for each (where: the file
+/// and 1-based line). An exception other than InputError from `read` on the last line, when that
+/// line has no newline, means a line the writer's end cut short: it is skipped. Any other such
+/// exception becomes an InputError at the line ("not a line of the WHAT: ..."). InputError when
+/// the file cannot be read. `what` names the log ("run log").
+void readAppendedLines(const std::filesystem::path& file, std::string_view what,
+                       const std::function<void(const std::string&, const SourceLocation&)>& read);
 
 }  // namespace stratagem

@@ -40,6 +40,7 @@
 /// and keeps, per training count, the worst row: the fewest satisfied plans, then the lower
 /// coverage.
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -79,6 +80,9 @@ struct LearnEvalOptions {
   bool true_keyframes = false;
   std::string planner = "tdcsp-birrt";     ///< planner of the new scenes
   planning::PlannerParameters parameters;  ///< its parameters (the seed varies per scene)
+  /// Stops the evaluation once true (demonstrations and plans are abandoned; may be null; must
+  /// outlive the call). The result of an evaluation stopped so is incomplete.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Per true node i > 0 (in node order), whether it may share the learned node of true node
@@ -199,18 +203,26 @@ struct LearnEvalWorstRow {
 
 /// What evaluateLearningSeeds found.
 struct LearnEvalSeedsResult {
-  std::vector<LearnEvalSeedRun> runs;    ///< per seed, in the order given
+  std::vector<LearnEvalSeedRun> runs;    ///< per seed finished, in the order given
   std::vector<LearnEvalWorstRow> worst;  ///< per training count, in the options' order
+  bool interrupted = false;  ///< options.cancel stopped it: `runs` holds the seeds finished
 };
+
+/// Called with each seed's evaluation as it finishes (may be empty).
+using LearnEvalSeedCallback = std::function<void(const LearnEvalSeedRun&)>;
 
 /// evaluateLearning once per seed of `seeds` (options.seed replaced; its progress reports
 /// that seed) and, per training count, the worst row over the seeds: the fewest satisfied
-/// plans, ties by the lower coverage, then the earlier seed. Throws UsageError when `seeds`
-/// is empty, and as evaluateLearning does.
+/// plans, ties by the lower coverage, then the earlier seed. The seeds of `done` (an earlier,
+/// interrupted run's) are taken as they are, not evaluated again; `finished` is called with
+/// every seed evaluated now. Once options.cancel is true no seed is begun, the one running is
+/// dropped and the result says `interrupted`. Throws UsageError when `seeds` is empty or `done`
+/// has rows for other training counts, and as evaluateLearning does.
 LearnEvalSeedsResult evaluateLearningSeeds(
     const strategy::StrategyGraph& truth, const robot::RobotModel& robot,
     const robot::Scene& demo_scene, const robot::Scene& plan_scene,
     const learning::SegmenterModel& segmenter, const LearnEvalOptions& options,
-    const std::vector<std::uint64_t>& seeds, const LearnEvalCallback& progress = {});
+    const std::vector<std::uint64_t>& seeds, const LearnEvalCallback& progress = {},
+    const std::vector<LearnEvalSeedRun>& done = {}, const LearnEvalSeedCallback& finished = {});
 
 }  // namespace stratagem::demos
