@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "stratagem/api/data_directory.h"
+#include "stratagem/api/execute.h"
 #include "stratagem/api/pipelines.h"
 #include "stratagem/api/problem.h"
 #include "stratagem/core/error.h"
@@ -62,6 +63,13 @@ struct Plan {
   std::shared_ptr<const api::Problem> problem;
   api::PlanRequest request;
   api::PlannedStrategy planned;
+};
+
+/// An execution, with the problem it ran for (to save it).
+struct Executed {
+  std::shared_ptr<const api::Problem> problem;
+  api::ExecuteRequest request;
+  api::ExecutedStrategy executed;
 };
 
 /// The result of a check.
@@ -292,6 +300,40 @@ Report check(const StrategyArg& strategy, const std::variant<Plan, Path>& trajec
   options.record_margins = true;
   py::gil_scoped_release released;
   return Report{api::checkTrajectory(*problem, checked, options)};
+}
+
+Executed execute(const StrategyArg& strategy, const std::variant<Plan, Path>& trajectory,
+                 const RobotArg& robot, const SceneArg& scene, const SceneArg& world,
+                 std::optional<std::uint64_t> perturb, std::uint64_t seed, bool replan,
+                 double replan_budget, const std::vector<Path>& package_paths) {
+  RobotArg robot_arg = robot;
+  if (!robot_arg && std::holds_alternative<Plan>(trajectory)) {
+    robot_arg =
+        Robot{std::make_shared<const robot::RobotModel>(std::get<Plan>(trajectory).problem->robot)};
+  }
+  Executed result;
+  result.problem = problemOf(strategy, robot_arg, scene, package_paths);
+  const validation::Trajectory planned = trajectoryArg(trajectory, *result.problem);
+  result.request.perturb_seed = perturb;
+  result.request.options.sim.seed = seed;
+  result.request.options.replan = replan;
+  result.request.options.replan_budget_s = replan_budget;
+  if (world) {
+    result.request.world_scene = std::holds_alternative<Scene>(*world)
+                                     ? *std::get<Scene>(*world).scene
+                                     : robot::loadScene(std::get<Path>(*world));
+  }
+  try {
+    execution::checkExecutionOptions(result.request.options);
+  } catch (const UsageError& e) {
+    throw py::value_error(e.what());
+  }
+  result.executed = cancellable<api::ExecutedStrategy>([&](const std::atomic<bool>* cancel) {
+    api::ExecuteRequest request = result.request;
+    request.options.cancel = cancel;
+    return api::executeTrajectory(*result.problem, planned, request);
+  });
+  return result;
 }
 
 /// A demonstration argument: loaded, or its CSV file.
@@ -681,6 +723,130 @@ void bindReport(py::module_& m) {
       .def("__bool__", [](const Report& r) { return r.report.valid(); });
 }
 
+/// Rows of the samples' `field`.
+template <typename Field>
+Matrix sampleRows(const execution::Execution& e, Field field) {
+  std::vector<Eigen::VectorXd> rows;
+  for (const execution::ExecutedSample& s : e.samples) rows.push_back(field(s));
+  return ::rows(rows);
+}
+
+void bindExecution(py::module_& m) {
+  py::class_<Executed>(m, "Execution", "A trajectory executed in MuJoCo.")
+      .def_property_readonly("success",
+                             [](const Executed& x) { return x.executed.execution.outcome.success; })
+      .def_property_readonly("reached",
+                             [](const Executed& x) { return x.executed.execution.outcome.reached; })
+      .def_property_readonly("message",
+                             [](const Executed& x) { return x.executed.execution.outcome.message; })
+      .def_property_readonly(
+          "times",
+          [](const Executed& x) {
+            std::vector<double> t;
+            for (const auto& s : x.executed.execution.samples) t.push_back(s.t);
+            return array(t);
+          },
+          "Seconds of every sample (N).")
+      .def_property_readonly(
+          "q",
+          [](const Executed& x) {
+            return sampleRows(x.executed.execution, [](const auto& s) { return s.q; });
+          },
+          "Simulated configurations (N x dof).")
+      .def_property_readonly(
+          "q_ref",
+          [](const Executed& x) {
+            return sampleRows(x.executed.execution, [](const auto& s) { return s.q_ref; });
+          },
+          "What the controller tracked (N x dof).")
+      .def_property_readonly(
+          "forces",
+          [](const Executed& x) {
+            std::map<std::string, Matrix> out;
+            const auto& samples = x.executed.execution.samples;
+            if (samples.empty()) return out;
+            for (const auto& [name, _] : samples.front().sensors) {
+              out[name] = sampleRows(x.executed.execution, [&](const auto& s) -> Eigen::VectorXd {
+                return s.sensors.at(name).force;
+              });
+            }
+            return out;
+          },
+          "Sensor -> N x 3 forces (N, sensor frame; the child's force on the parent).")
+      .def_property_readonly(
+          "objects",
+          [](const Executed& x) {
+            std::map<std::string, Matrix> out;
+            const auto& samples = x.executed.execution.samples;
+            if (samples.empty()) return out;
+            for (const auto& [name, _] : samples.front().objects) {
+              out[name] = sampleRows(x.executed.execution, [&](const auto& s) -> Eigen::VectorXd {
+                const Eigen::Isometry3d& p = s.objects.at(name);
+                const Eigen::Quaterniond q(p.rotation());
+                Eigen::VectorXd row(7);
+                row << p.translation(), q.w(), q.x(), q.y(), q.z();
+                return row;
+              });
+            }
+            return out;
+          },
+          "Moving object -> N x 7 (x, y, z, qw, qx, qy, qz), world frame.")
+      .def_property_readonly(
+          "events",
+          [](const Executed& x) {
+            py::list list;
+            for (const auto& e : x.executed.execution.events) {
+              py::dict d;
+              d["t"] = e.t;
+              d["kind"] = e.kind;
+              d["node"] = e.node;
+              if (e.kind == "conditional_arc") {
+                d["from"] = e.from;
+                d["to"] = e.to;
+                d["priority"] = e.priority;
+              }
+              if (e.kind == "replan") d["planning_s"] = e.planning_s;
+              if (!e.object.empty()) d["object"] = e.object;
+              if (!e.message.empty()) d["message"] = e.message;
+              list.append(d);
+            }
+            return list;
+          },
+          "Events in time order: {t, kind, node, ...}.")
+      .def_property_readonly(
+          "monitor",
+          [](const Executed& x) {
+            py::list list;
+            for (const auto& m : x.executed.execution.monitor) {
+              py::dict d;
+              d["where"] = m.where;
+              d["constraint"] = m.constraint;
+              d["what"] = m.what;
+              d["min_margin"] = m.min_margin;
+              d["violated_s"] = m.violated_s;
+              list.append(d);
+            }
+            return list;
+          },
+          "Per arc and node constraint: {where, constraint, what, min_margin, violated_s}.")
+      .def_property_readonly(
+          "node_times", [](const Executed& x) { return x.executed.execution.node_times; },
+          "The nodes reached, when.")
+      .def(
+          "save",
+          [](const Executed& x, const Path& path) {
+            api::writeExecution(path, x.executed, *x.problem, x.request);
+          },
+          py::arg("path"), "Writes stratagem.execution/1 JSON (as `stratagem execute -o`).")
+      .def(
+          "save_trajectory",
+          [](const Executed& x, const Path& path) {
+            api::writeExecutedTrajectory(path, x.executed, *x.problem);
+          },
+          py::arg("path"), "Writes the executed motion as a trajectory JSON, for check.")
+      .def("__bool__", [](const Executed& x) { return x.executed.execution.outcome.success; });
+}
+
 void bindDemonstration(py::module_& m) {
   py::class_<learning::Demonstration>(m, "Demonstration",
                                       "A recorded demonstration: poses, hand joints and forces.")
@@ -730,6 +896,7 @@ PYBIND11_MODULE(_stratagem, m) {
   bindPlan(m);
   bindReport(m);
   bindDemonstration(m);
+  bindExecution(m);
   m.def("plan", &plan, py::arg("strategy"), py::arg("robot") = py::none(),
         py::arg("scene") = py::none(), py::arg("planner") = "tdcsp-birrt", py::arg("seed") = 1,
         py::arg("budget") = 20.0, py::arg("shortcut") = true, py::arg("retime") = true,
@@ -746,6 +913,10 @@ PYBIND11_MODULE(_stratagem, m) {
         py::arg("task_area") = demos::DemoGenOptions{}.task_area_m,
         py::arg("grasp_yaw_deg") = demos::DemoGenOptions{}.grasp_yaw_deg,
         py::arg("package_paths") = std::vector<Path>{});
+  m.def("execute", &execute, py::arg("strategy"), py::arg("trajectory"),
+        py::arg("robot") = py::none(), py::arg("scene") = py::none(), py::arg("world") = py::none(),
+        py::arg("perturb") = py::none(), py::arg("seed") = 1, py::arg("replan") = true,
+        py::arg("replan_budget") = 2.0, py::arg("package_paths") = std::vector<Path>{});
   m.def("data_dir", &api::dataDirectory,
         "The shipped data folder (robots, scenes, strategies, models).");
 }

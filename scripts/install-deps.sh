@@ -20,6 +20,7 @@ packages=(
   dart-doc                                  # third-party test robots (Barrett WAM, KUKA KR5)
   graphviz                                  # `stratagem dot -o FILE.svg`
   clang libclang-rt-14-dev                  # scripts/fuzz.sh: clang with libFuzzer, ASan and UBSan runtimes
+  libmujoco-dev libqhull-dev                # execution: MuJoCo 2.2 (its CMake target needs qhull)
   python3 python3-dev pybind11-dev          # the Python module (import stratagem)
   python3-numpy python3-pytest              # its arrays and its tests
   python3-matplotlib                        # examples/python: plots

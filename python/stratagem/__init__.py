@@ -22,11 +22,12 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Union
 
 from . import _stratagem
-from ._stratagem import Demonstration, InputError, Plan, Report, Robot, Scene, Strategy
+from ._stratagem import (Demonstration, Execution, InputError, Plan, Report, Robot, Scene,
+                         Strategy)
 
 __all__ = [
-    "Demonstration", "InputError", "Learned", "Plan", "Report", "Robot", "Scene", "Strategy",
-    "check", "data_dir", "demo_gen", "learn", "plan",
+    "Demonstration", "Execution", "InputError", "Learned", "Plan", "Report", "Robot", "Scene",
+    "Strategy", "check", "data_dir", "demo_gen", "execute", "learn", "plan",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -125,3 +126,18 @@ def demo_gen(strategy: Union[Strategy, PathLike], n: int = 5, seed: int = 1,
     return _stratagem.demo_gen(strategy, n, seed, robot, scene,
                                None if output is None else Path(output), name, task_area,
                                grasp_yaw_deg, [Path(p) for p in package_paths])
+
+
+def execute(strategy: Union[Strategy, PathLike], trajectory: Union[Plan, PathLike],
+            robot: Union[Robot, PathLike, None] = None, scene: Union[Scene, PathLike, None] = None,
+            world: Union[Scene, PathLike, None] = None, perturb: Optional[int] = None,
+            seed: int = 1, replan: bool = True, replan_budget: float = 2.0,
+            package_paths: Sequence[PathLike] = ()) -> Execution:
+    """Runs a plan (or a trajectory file) in MuJoCo, as `stratagem execute` does.
+
+    world is the world as it really is (the plan's scene by default); perturb draws one from a
+    seed (the grasped objects moved). The result has numpy samples (times, q, q_ref, forces,
+    objects), events, the monitor's margins, and success. KeyboardInterrupt stops it.
+    """
+    return _stratagem.execute(strategy, trajectory, robot, scene, world, perturb, seed, replan,
+                              replan_budget, [Path(p) for p in package_paths])

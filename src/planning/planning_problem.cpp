@@ -52,17 +52,6 @@ constraints::ConstraintSpec toSpec(const strategy::DomainConstraint& c) {
   return spec;
 }
 
-/// Resolves a constraint; a region that cannot be instantiated (an empty cone) is bad input.
-constraints::DomainConstraint resolve(const robot::RobotModel& robot, const robot::Scene& scene,
-                                      const strategy::DomainConstraint& c) {
-  try {
-    return constraints::DomainConstraint(robot, scene, toSpec(c));
-  } catch (const UsageError& e) {
-    throw InputError(c.where, std::string("region cannot be used: ") + e.what(), "region",
-                     strategy::toShortString(c));
-  }
-}
-
 bool isSensorQuantity(Quantity q) { return q == Quantity::kForce || q == Quantity::kTorque; }
 
 void requireIn(double value, double lo, double hi, const char* name) {
@@ -88,6 +77,17 @@ temporal::TemporalNetwork invertedNetwork(const temporal::TemporalNetwork& forwa
 }
 
 }  // namespace
+
+constraints::DomainConstraint resolveConstraint(const robot::RobotModel& robot,
+                                                const robot::Scene& scene,
+                                                const strategy::DomainConstraint& c) {
+  try {
+    return constraints::DomainConstraint(robot, scene, toSpec(c));
+  } catch (const UsageError& e) {
+    throw InputError(c.where, std::string("region cannot be used: ") + e.what(), "region",
+                     strategy::toShortString(c));
+  }
+}
 
 void checkParameters(const PlannerParameters& p) {
   requireIn(p.tick_seconds, 1e-6, 10.0, "tick_seconds");
@@ -162,7 +162,7 @@ void PlanningProblem::compileArcs() {
                              strategy::toShortString(c));
         continue;
       }
-      arc.constraints.push_back(resolve(robot_, scene_, c));
+      arc.constraints.push_back(resolveConstraint(robot_, scene_, c));
       arc.projectable = arc.projectable || arc.constraints.back().isProjectable();
       arc.measures_motion = arc.measures_motion || !arc.constraints.back().isProjectable();
     }

@@ -143,31 +143,6 @@ robot::SceneObject& objectNamed(robot::Scene& scene, const std::string& name) {
                        [&](const robot::SceneObject& o) { return o.name == name; });
 }
 
-/// The scene after the releases and grasps at `node`, the robot at q: a released object stands
-/// where its holder leaves it, a grasped one is held at its pose in the TCP frame at q.
-robot::Scene afterGrasps(const robot::RobotModel& robot, robot::Scene scene,
-                         const strategy::Node& node, const Eigen::VectorXd& q) {
-  if (node.attach.empty() && node.detach.empty()) return scene;
-  robot::RobotData data(robot);
-  robot::forwardKinematics(robot, data, q);
-  const auto tcp = [&](const std::string& manipulator) {
-    const robot::Manipulator& m = *robot.findManipulator(manipulator);
-    return data.link_poses[m.tip] * m.tcp;
-  };
-  for (const strategy::Detachment& d : node.detach) {
-    robot::SceneObject& object = objectNamed(scene, d.object);
-    object.pose = tcp(*object.held_by) * object.grasp;
-    object.held_by.reset();
-    object.grasp = Eigen::Isometry3d::Identity();
-  }
-  for (const strategy::Attachment& a : node.attach) {
-    robot::SceneObject& object = objectNamed(scene, a.object);
-    object.grasp = tcp(a.to).inverse() * object.pose;
-    object.held_by = a.to;
-  }
-  return scene;
-}
-
 /// Iterations of the first attempt at a later segment (see planStrategy).
 constexpr std::uint64_t kFirstAttemptIterations = 500;
 
@@ -203,6 +178,29 @@ bool retryable(PlanStatus status) {
 }
 
 }  // namespace
+
+robot::Scene afterGrasps(const robot::RobotModel& robot, robot::Scene scene,
+                         const strategy::Node& node, const Eigen::VectorXd& q) {
+  if (node.attach.empty() && node.detach.empty()) return scene;
+  robot::RobotData data(robot);
+  robot::forwardKinematics(robot, data, q);
+  const auto tcp = [&](const std::string& manipulator) {
+    const robot::Manipulator& m = *robot.findManipulator(manipulator);
+    return data.link_poses[m.tip] * m.tcp;
+  };
+  for (const strategy::Detachment& d : node.detach) {
+    robot::SceneObject& object = objectNamed(scene, d.object);
+    object.pose = tcp(*object.held_by) * object.grasp;
+    object.held_by.reset();
+    object.grasp = Eigen::Isometry3d::Identity();
+  }
+  for (const strategy::Attachment& a : node.attach) {
+    robot::SceneObject& object = objectNamed(scene, a.object);
+    object.grasp = tcp(a.to).inverse() * object.pose;
+    object.held_by = a.to;
+  }
+  return scene;
+}
 
 const std::vector<std::string>& plannerNames() {
   static const std::vector<std::string> names{"tdcsp-birrt", "tdcsp-rrt", "birrt",

@@ -35,6 +35,8 @@ class RobotModelBuilder {
   Eigen::VectorXd& start() { return model_.start_; }
   /// Disabled collision pairs (kept sorted and unique by finish()).
   std::vector<std::pair<LinkId, LinkId>>& disabledPairs() { return model_.disabled_pairs_; }
+  /// Position servo gains by joint name (the setup's `sim` section).
+  std::map<std::string, double>& simGains() { return model_.sim_gains_; }
   /// Fills the limit vectors from the joints and sorts the disabled pairs.
   void finish();
 

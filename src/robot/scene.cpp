@@ -203,4 +203,19 @@ Eigen::VectorXd startConfiguration(const RobotModel& robot, const Scene& scene) 
   return robot.configurationFromGroups(scene.start_deg, robot.startConfiguration());
 }
 
+void changeHeight(robot::SceneObject& object, double dz) {
+  robot::CollisionShape& shape = object.shape;
+  double* height = nullptr;
+  if (shape.kind == robot::CollisionShape::Kind::kBox) height = &shape.size.z();
+  if (shape.kind == robot::CollisionShape::Kind::kCylinder) height = &shape.size.y();
+  if (height == nullptr || !(*height + dz > 0)) {
+    throw UsageError("changeHeight: " + object.name +
+                     " is no box or cylinder taller than the change");
+  }
+  const double scale = (*height + dz) / *height;
+  *height += dz;
+  object.pose.translation() += object.pose.rotation().col(2) * (dz / 2);  // the bottom stays
+  for (auto& [name, feature] : object.features) feature.translation().z() *= scale;
+}
+
 }  // namespace stratagem::robot

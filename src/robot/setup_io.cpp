@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "robot_model_builder.h"
@@ -44,7 +45,7 @@ class SetupReader {
   RobotModel read() {
     const Field top = Field::root(document_);
     const MapReader map(top, {"name", "urdf", "packages", "manipulators", "hands", "sensors",
-                              "start_deg", "collision"});
+                              "start_deg", "collision", "sim"});
     if (const Field* packages = map.find("packages")) readPackages(*packages);
     model_ = readUrdfModel(readUrdfPath(map.required("urdf")), packages_, options_);
     if (const Field* name = map.find("name")) out_.name() = readString(*name);
@@ -52,6 +53,7 @@ class SetupReader {
     readGroups(map, "hands", [&](const Field& f) { readHand(f); });
     readGroups(map, "sensors", [&](const Field& f) { readSensor(f); });
     if (const Field* collision = map.find("collision")) readCollision(*collision);
+    if (const Field* sim = map.find("sim")) readSim(*sim);
     out_.finish();
     if (const Field* start = map.find("start_deg")) readStart(*start);
     return std::move(model_);
@@ -177,6 +179,22 @@ class SetupReader {
     for (const auto& pair : yaml_io::readList(*pairs, "a list of [link, link] pairs",
                                               [&](const Field& f) { return readPair(f); })) {
       out_.disabledPairs().push_back(pair);
+    }
+  }
+
+  /// `sim: {gains: {JOINT: kp}}`: each an active joint, each kp a positive finite number.
+  void readSim(const Field& field) {
+    const MapReader map(field, {"gains"});
+    const Field* gains = map.find("gains");
+    if (!gains) return;
+    for (const Entry& entry : namedEntries(*gains)) {
+      const auto joint = model_.findJoint(entry.value.key);
+      if (!joint || model_.joints()[static_cast<std::size_t>(*joint)].q_index < 0) {
+        entry.value.fail("not an active joint of the URDF");
+      }
+      const double kp = yaml_io::readNumber(entry.value);
+      if (!(kp > 0 && std::isfinite(kp))) entry.value.fail("a gain must be a positive number");
+      out_.simGains()[entry.value.key] = kp;
     }
   }
 

@@ -166,6 +166,17 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& file, const std::stri
   return model;
 }
 
+Eigen::Isometry3d toIsometry(const urdf::Pose& pose);
+
+/// A link's URDF inertial.
+Inertial toInertial(const urdf::Inertial& in) {
+  Inertial out;
+  out.mass = in.mass;
+  out.origin = toIsometry(in.origin);
+  out.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  return out;
+}
+
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   const urdf::Rotation& r = pose.rotation;
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
@@ -315,6 +326,7 @@ class TreeReader {
       Link& added = out_.links().emplace_back();
       added.name = link.name;
       added.parent_joint = parent_joint;
+      if (link.inertial) added.inertial = toInertial(*link.inertial);
       for (std::size_t i = 0; i < link.collision_array.size(); ++i) {
         added.collisions.push_back(
             toShape(*link.collision_array[i], meshes_, text_.collision(link.name, i), link.name));

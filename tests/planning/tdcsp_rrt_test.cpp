@@ -25,8 +25,14 @@ Plan planWith(const PlanningData& data, const std::string& planner, std::uint64_
   return planStrategy(data.robot, data.scene, data.expanded, data.start, options, termination);
 }
 
+/// A plan within an iteration cap (the same plan however slow the build or busy the machine).
+Plan planWith(const PlanningData& data, const std::string& planner, std::uint64_t seed) {
+  return planWith(data, planner, seed, Termination::iterationCap(kIterationCap));
+}
+
+/// A plan within a time budget (for tests that expect a timeout).
 Plan planWith(const PlanningData& data, const std::string& planner, std::uint64_t seed,
-              double budget_s = 20) {
+              double budget_s) {
   return planWith(data, planner, seed, Termination::timeBudget(budget_s));
 }
 
@@ -57,7 +63,7 @@ TEST(TdcspRrtTest, PlansParallelArcsWithAnUnknownSwitchTime) {
   // Two arms, each moving its object while the other holds still, in either order: the planner
   // finds when one stops and the other starts.
   const PlanningData data("tests/data/planning/parallel.yaml");
-  const Plan plan = planWith(data, "tdcsp-rrt", 1, 30);
+  const Plan plan = planWith(data, "tdcsp-rrt", 1);
   ASSERT_TRUE(plan.solved()) << plan.message;
   EXPECT_TRUE(passesValidator(toTimedPath(plan), data));
   const Tick b1 = plan.node_ticks.at("b1");
@@ -101,11 +107,9 @@ TEST(TdcspRrtTest, SameSeedSamePlan) {
 TEST(TdcspRrtTest, SameSeedSamePlanWhereWaitsRepeatConfigurations) {
   // Waits give equally near tree nodes: the nearest-neighbour choice among them must not
   // depend on anything but the seed.
-  // An iteration cap, not seconds: the same plan however slow the build (sanitizers) or busy
-  // the machine.
   const PlanningData data("tests/data/planning/parallel.yaml");
-  const Plan a = planWith(data, "tdcsp-birrt", 3, Termination::iterationCap(kIterationCap));
-  const Plan b = planWith(data, "tdcsp-birrt", 3, Termination::iterationCap(kIterationCap));
+  const Plan a = planWith(data, "tdcsp-birrt", 3);
+  const Plan b = planWith(data, "tdcsp-birrt", 3);
   ASSERT_TRUE(a.solved() && b.solved());
   EXPECT_EQ(a.stats.iterations, b.stats.iterations);
   EXPECT_EQ(a.configurations, b.configurations);

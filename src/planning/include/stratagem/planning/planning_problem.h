@@ -52,6 +52,12 @@ struct PlannerParameters {
   std::uint64_t seed = 1;  ///< all randomness flows from it: same seed, same plan
 };
 
+/// A strategy constraint resolved against robot and scene, as the planner reads it; InputError
+/// at the constraint for an unknown object or frame, or a region that cannot be instantiated.
+constraints::DomainConstraint resolveConstraint(const robot::RobotModel& robot,
+                                                const robot::Scene& scene,
+                                                const strategy::DomainConstraint& constraint);
+
 /// Throws UsageError naming the parameter when one is out of range or unknown (projector).
 void checkParameters(const PlannerParameters& parameters);
 

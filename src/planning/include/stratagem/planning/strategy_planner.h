@@ -20,6 +20,11 @@
 
 namespace stratagem::planning {
 
+/// The scene after the releases and grasps at `node`, the robot at q: a released object stands
+/// where its holder leaves it, a grasped one is held at its pose in the TCP frame at q.
+robot::Scene afterGrasps(const robot::RobotModel& robot, robot::Scene scene,
+                         const strategy::Node& node, const Eigen::VectorXd& q);
+
 /// The planner names makePlanner knows, the default first.
 const std::vector<std::string>& plannerNames();
 

@@ -61,11 +61,19 @@ struct CollisionShape {
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();  ///< mesh scale (kMesh only)
 };
 
+/// A link's mass properties (URDF <inertial>).
+struct Inertial {
+  double mass = 0;                                           ///< kg
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< centre of mass frame, link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the centre, in that frame, kg m^2
+};
+
 /// A link of the kinematic tree.
 struct Link {
   std::string name;                        ///< URDF name
   JointId parent_joint = -1;               ///< joint to the parent link (-1 for the root)
   std::vector<CollisionShape> collisions;  ///< collision geometry, in the link frame
+  std::optional<Inertial> inertial;        ///< mass properties, when the URDF gives them
 };
 
 /// A manipulator: the chain from base to tip, ending in a tool centre point.
@@ -186,6 +194,9 @@ class RobotModel {
   /// every link with its parent and with each ancestor up to the nearest one that has
   /// collision geometry, all links of one rigid body (joined by fixed joints), and the
   /// setup's disabled pairs.
+  /// Position servo gains by joint name (the setup's optional `sim: {gains: {JOINT: kp}}`,
+  /// N m/rad or N/m); joints it leaves out get gains from their inertia (execution module).
+  const std::map<std::string, double>& simGains() const { return sim_gains_; }
   const std::vector<std::pair<LinkId, LinkId>>& disabledCollisionPairs() const {
     return disabled_pairs_;
   }
@@ -203,6 +214,7 @@ class RobotModel {
   std::vector<Sensor> sensors_;
   Eigen::VectorXd lower_, upper_, velocity_, start_;
   std::vector<std::pair<LinkId, LinkId>> disabled_pairs_;
+  std::map<std::string, double> sim_gains_;
 };
 
 }  // namespace stratagem::robot

@@ -83,4 +83,9 @@ void validateScene(const Scene& scene, const RobotModel& robot);
 /// prismatic values in metres). Throws InputError as validateScene does.
 Eigen::VectorXd startConfiguration(const RobotModel& robot, const Scene& scene);
 
+/// Makes a box or cylinder `dz` taller (shorter when negative), its bottom kept: the pose moves
+/// dz / 2 along its z axis, its features' heights scale with it. UsageError for another shape
+/// or a height that would not stay positive.
+void changeHeight(SceneObject& object, double dz);
+
 }  // namespace stratagem::robot

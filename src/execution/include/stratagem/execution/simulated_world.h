@@ -1,0 +1,101 @@
+#pragma once
+/// @file The simulated world: MuJoCo's model written from our own RobotModel and Scene (not
+/// MuJoCo's URDF import): one body per link with the URDF's inertial, joints with their limits,
+/// mimic joints as joint equalities, per-joint position actuators with gravity compensation,
+/// the scene's fixed objects as static geoms, the objects that may move as free bodies, grasps
+/// as weld equalities switched on and off, and every force-torque sensor as a site with MuJoCo
+/// force and torque sensors. MuJoCo appears in this module only (DESIGN.md).
+///
+/// Contacts: the robot's geoms touch the objects but not each other (the planner keeps the
+/// robot clear of itself); a held object touches the world and other objects but not the robot
+/// (the weld holds it). Force-torque sensors report, in the sensor frame, the force on the
+/// links below the sensor that is not their own: what the sensor carries less their weight and
+/// their inertia (m a of their centre of mass, by finite differences over control steps), so
+/// at rest or in free motion they read zero (plus noise), and a hand pressed down on a block
+/// reads the block's reaction, upwards; an object welded to the hand weighs on it. Torques are
+/// the child side's on the parent side, uncompensated.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stratagem/constraints/domain_constraint.h"
+#include "stratagem/core/rng.h"
+#include "stratagem/robot/robot_model.h"
+#include "stratagem/robot/scene.h"
+
+namespace stratagem::execution {
+
+/// How the world is simulated.
+struct SimOptions {
+  double timestep_s = 0.002;     ///< MuJoCo's time step
+  double control_rate_hz = 500;  ///< the controller's rate (a whole number of steps)
+  /// Natural frequency of every joint's position loop, Hz: kp = I (2 pi f)^2 from the joint's
+  /// effective inertia I at the start configuration (RobotModel link inertials), critically
+  /// damped; a robot setup's `sim: {gains: {JOINT: kp}}` overrides kp.
+  double servo_hz = 8;
+  /// Density of the free objects, kg/m^3 (their mass is density x shape volume).
+  double object_density = 700;
+  /// Force sensor noise (standard deviation, N, per axis of the sensor frame) and torque noise
+  /// (N m): a Robotiq FT 300's, as dm_robotics models it.
+  Eigen::Vector3d force_noise{1.2, 1.2, 0.5};
+  Eigen::Vector3d torque_noise{0.02, 0.02, 0.01};
+  double force_saturation = 300;  ///< N, per axis
+  double torque_saturation = 30;  ///< N m, per axis
+  std::uint64_t seed = 1;         ///< of the sensor noise
+};
+
+/// Throws UsageError naming the option when one is out of range.
+void checkSimOptions(const SimOptions& options);
+
+/// The MJCF text of the robot in the scene. `free_objects` names the objects that may move (the
+/// strategy grasps or releases them; held ones always are); the others are static.
+std::string worldXml(const robot::RobotModel& robot, const robot::Scene& scene,
+                     const std::vector<std::string>& free_objects, const SimOptions& options);
+
+/// A force and torque reading, in the sensor's frame (the constraints module's type).
+using Wrench = constraints::Wrench;
+
+/// The simulation of one robot in one world. Not copyable.
+class SimulatedWorld {
+ public:
+  /// Builds the world (worldXml) with the robot at `start` and the held objects welded at
+  /// their grasps; throws InputError for a model MuJoCo refuses (its message).
+  SimulatedWorld(const robot::RobotModel& robot, const robot::Scene& scene,
+                 const std::vector<std::string>& free_objects, const Eigen::VectorXd& start,
+                 const SimOptions& options);
+  ~SimulatedWorld();
+  SimulatedWorld(const SimulatedWorld&) = delete;
+  SimulatedWorld& operator=(const SimulatedWorld&) = delete;
+
+  /// Seconds simulated.
+  double time() const;
+  /// Tracks `target` (a configuration) for one control period.
+  void track(const Eigen::VectorXd& target);
+  /// The robot's configuration now (the active joints, in RobotModel order).
+  Eigen::VectorXd configuration() const;
+  /// The world pose of an object now.
+  Eigen::Isometry3d objectPose(const std::string& object) const;
+  /// The reading of a force-torque sensor now (noise and saturation included).
+  Wrench sensor(const std::string& name);
+  /// Welds `object` to manipulator `holder`'s tip at their relative pose now.
+  void attach(const std::string& object, const std::string& holder);
+  /// Frees `object`.
+  void detach(const std::string& object);
+  /// Whether some link of the robot touches `object` now (a contact within 1 mm).
+  bool touched(const std::string& object) const;
+  /// Whether `object` is welded to a holder now.
+  bool held(const std::string& object) const;
+  /// The MJCF text it was built from.
+  const std::string& xml() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace stratagem::execution

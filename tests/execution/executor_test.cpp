@@ -1,0 +1,139 @@
+// Short executions in MuJoCo, one per kind of event, each asserting on the executed state:
+// the force-grasp's conditional arc taken on sensed force (the guarded descent ending early on
+// a block higher than planned), the replanning after it, the attach's weld, a jump back when
+// no force comes; bad input exits as InputError.
+#include "stratagem/execution/executor.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "stratagem/api/execute.h"
+#include "stratagem/api/pipelines.h"
+#include "stratagem/api/problem.h"
+#include "stratagem/core/error.h"
+
+namespace stratagem::execution {
+namespace {
+
+const std::string kData = std::string(STRATAGEM_SOURCE_DIR) + "/data/";
+
+/// The force grasp, planned once for all tests of this file.
+class ForceGraspExecution : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    problem_ =
+        new api::Problem(api::loadProblem(kData + "strategies/force_grasp.yaml", {}, {}, {}));
+    api::PlanRequest request;
+    request.parameters.seed = 1;
+    planned_ = new api::PlannedStrategy(api::planStrategy(*problem_, request));
+    ASSERT_TRUE(planned_->solved()) << planned_->plan.message;
+  }
+  static void TearDownTestSuite() {
+    delete planned_;
+    delete problem_;
+  }
+
+  /// The plan scene with the block `dz` taller (its bottom on the table).
+  static robot::Scene blockTaller(double dz) {
+    robot::Scene world = problem_->scene;
+    for (auto& o : world.objects)
+      if (o.name == "Block") robot::changeHeight(o, dz);
+    return world;
+  }
+
+  static Execution run(const robot::Scene& world, ExecutionOptions options = {}) {
+    return execute(problem_->robot, problem_->scene, world, problem_->expanded, planned_->path,
+                   options);
+  }
+
+  /// The events of a kind.
+  static std::vector<ExecutionEvent> eventsOf(const Execution& e, const std::string& kind) {
+    std::vector<ExecutionEvent> found;
+    std::copy_if(e.events.begin(), e.events.end(), std::back_inserter(found),
+                 [&](const ExecutionEvent& x) { return x.kind == kind; });
+    return found;
+  }
+
+  /// How high the block ends above where it started, metres.
+  static double lift(const Execution& e) {
+    return e.samples.back().objects.at("Block").translation().z() -
+           e.samples.front().objects.at("Block").translation().z();
+  }
+
+  static api::Problem* problem_;
+  static api::PlannedStrategy* planned_;
+};
+
+api::Problem* ForceGraspExecution::problem_ = nullptr;
+api::PlannedStrategy* ForceGraspExecution::planned_ = nullptr;
+
+TEST_F(ForceGraspExecution, TheForceTakesTheGraspArcAndTheBlockIsLifted) {
+  const Execution e = run(blockTaller(0.008));  // its top 8 mm higher than planned
+  EXPECT_TRUE(e.outcome.success) << e.outcome.message;
+  const auto guards = eventsOf(e, "guard");
+  ASSERT_FALSE(guards.empty());
+  EXPECT_EQ(guards.front().node, "descend_done");
+  // the descent ended before its planned time: the hand met the higher block early
+  EXPECT_LT(guards.front().t, planned_->path.node_times.at("descend_done"));
+  const auto taken = eventsOf(e, "conditional_arc");
+  ASSERT_FALSE(taken.empty());
+  EXPECT_EQ(taken.front().to, "grasp");
+  EXPECT_EQ(taken.front().priority, 1);
+  EXPECT_FALSE(eventsOf(e, "replan").empty());
+  const auto attach = eventsOf(e, "attach");
+  ASSERT_EQ(attach.size(), 1u);
+  EXPECT_EQ(attach.front().object, "Block");
+  EXPECT_GT(lift(e), 0.05);  // lifted, and still held after the settling second
+}
+
+TEST_F(ForceGraspExecution, ABlockLowerThanPlannedIsFoundByMovingOnDown) {
+  const Execution e = run(blockTaller(-0.008));  // 8 mm lower: the plan ends above it
+  EXPECT_TRUE(e.outcome.success) << e.outcome.message;
+  const auto guards = eventsOf(e, "guard");
+  ASSERT_FALSE(guards.empty());
+  EXPECT_GT(guards.front().t, planned_->path.node_times.at("descend_done"));  // after its end
+  EXPECT_GT(lift(e), 0.05);
+}
+
+TEST_F(ForceGraspExecution, NoContactAndNoValidArcFailsAtTheNode) {
+  // 4 cm lower: beyond the guarded move; back above the object is no valid arc either (its
+  // target's constraints do not hold where the hand is), so the execution fails there
+  const Execution e = run(blockTaller(-0.04));
+  EXPECT_FALSE(e.outcome.success);
+  EXPECT_TRUE(eventsOf(e, "guard").empty());
+  EXPECT_TRUE(eventsOf(e, "conditional_arc").empty());
+  ASSERT_FALSE(eventsOf(e, "failure").empty());
+  EXPECT_NE(e.outcome.message.find("no conditional arc from descend_done"), std::string::npos)
+      << e.outcome.message;
+  EXPECT_TRUE(eventsOf(e, "attach").empty());
+}
+
+TEST_F(ForceGraspExecution, MonitorsEveryArcConstraintWithItsMargin) {
+  const Execution e = run(problem_->scene);
+  ASSERT_FALSE(e.monitor.empty());
+  const auto descent = std::find_if(e.monitor.begin(), e.monitor.end(), [](const auto& m) {
+    return m.where == "arc above_object -> descend_done";
+  });
+  ASSERT_NE(descent, e.monitor.end());
+  EXPECT_GT(descent->samples, 5);
+  EXPECT_LT(descent->min_margin, 0.01);
+  EXPECT_EQ(e.samples.front().t, 0.0);
+  EXPECT_EQ(e.samples.front().q.size(), problem_->robot.dof());
+}
+
+TEST_F(ForceGraspExecution, BadInputIsAnInputError) {
+  robot::Scene extra = problem_->scene;
+  robot::SceneObject ghost = extra.objects.back();
+  ghost.name = "Ghost";
+  extra.objects.push_back(ghost);
+  EXPECT_THROW(run(extra), InputError);
+  strategy::StrategyGraph graph = problem_->expanded;
+  graph.conditional_arcs.front().condition.front().object = "F9";
+  EXPECT_THROW(
+      execute(problem_->robot, problem_->scene, problem_->scene, graph, planned_->path, {}),
+      InputError);
+}
+
+}  // namespace
+}  // namespace stratagem::execution
