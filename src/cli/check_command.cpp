@@ -82,7 +82,7 @@ int runCheck(const CheckOptions& options) {
       api::loadProblem(options.strategy, options.robot, options.scene, options.package_paths);
   const validation::Trajectory trajectory =
       validation::loadTrajectory(options.trajectory, files.robot);
-  validation::ValidationOptions check;
+  validation::ValidationOptions check = options.tolerances;
   check.record_margins = options.margins;
   const ValidationReport report = api::checkTrajectory(files, trajectory, check);
   if (options.json) {

@@ -12,6 +12,7 @@
 #include "stratagem/learning/alignment.h"
 #include "stratagem/learning/strategy_learning.h"
 #include "stratagem/planning/planning_problem.h"
+#include "stratagem/validation/validator.h"
 
 namespace CLI {
 class App;
@@ -79,6 +80,9 @@ struct CheckOptions {
   std::vector<std::filesystem::path> package_paths;  ///< where package:// URIs resolve
   bool json = false;                                 ///< print JSON instead of text
   bool margins = false;  ///< also each constraint's smallest margin and when
+  /// The validator's tolerances (--constraint-tolerance, --hold-tolerance, --object-tolerance):
+  /// an executed motion is a little off where a plan is exact.
+  validation::ValidationOptions tolerances;
 };
 
 /// `stratagem check`: validates a trajectory against a strategy (exit 1 at the first violation).

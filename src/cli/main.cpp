@@ -115,6 +115,22 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& options) {
                 "Print {\"valid\", \"violation\", \"samples\", \"skipped\"} as JSON");
   cmd->add_flag("--margins", options.margins,
                 "Also each constraint's smallest margin and its time (JSON: \"margins\")");
+  cmd->add_option("--constraint-tolerance", options.tolerances.constraint_tolerance,
+                  "Error norm a constraint may reach and still hold (m and rad)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--hold-tolerance", options.tolerances.hold_tolerance_rad,
+                  "How far a joint an arc holds still may drift, rad (m)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--limit-tolerance", options.tolerances.limit_tolerance,
+                  "How far a joint may be beyond its position limit, rad (m)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--object-tolerance", options.tolerances.object_pose_tolerance,
+                  "How far a recorded object pose may be off its grasp or release, m + rad")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   addPackagePaths(cmd, options.package_paths);
   return cmd;
 }

@@ -4,7 +4,6 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -31,8 +30,10 @@ constexpr int kHeldType = 4, kHeldAffinity = 2;
 /// Least mass and inertia of a moving link (MuJoCo refuses massless moving bodies), kg, kg m^2.
 constexpr double kLeastMass = 1e-3;
 constexpr double kLeastInertia = 1e-6;
-/// Least effective joint inertia a servo gain is computed from, kg m^2 (kg for sliders).
-constexpr double kLeastJointInertia = 1e-3;
+/// Least effective joint inertia, kg m^2 (kg for sliders): a lighter joint (a finger) gets the
+/// difference as armature (a geared motor's reflected inertia), so that its servo is as stiff
+/// as this inertia makes it and the simulation stays stable.
+constexpr double kLeastJointInertia = 0.02;
 /// A contact at most this far apart counts as touching, m.
 constexpr double kTouch = 1e-3;
 /// Standard gravity, m/s^2 (the MJCF's and the sensors' compensation).
@@ -157,10 +158,12 @@ class RobotWriter {
       range = fmt::format(R"( limited="true" range="{:.17g} {:.17g}")", j.lower, j.upper);
     }
     const double inertia = effectiveInertia(id);
+    const double armature = std::max(0.0, kLeastJointInertia - linkInertia(id));
     const double omega = 2 * kPi * options_.servo_hz;
-    out << fmt::format(R"(<joint name="{}" type="{}" axis="{}" damping="{:.17g}"{}/>)",
-                       jointName(j.name), slide ? "slide" : "hinge", numbers(j.axis),
-                       j.mimic ? 0.0 : 2 * inertia * omega, range);
+    out << fmt::format(
+        R"(<joint name="{}" type="{}" axis="{}" damping="{:.17g}" armature="{:.17g}"{}/>)",
+        jointName(j.name), slide ? "slide" : "hinge", numbers(j.axis),
+        j.mimic ? 0.0 : 2 * inertia * omega, armature, range);
   }
 
   void writeInertial(std::ostringstream& out, const robot::Link& link, bool moving) const {
@@ -181,9 +184,14 @@ class RobotWriter {
   std::string meshAsset(const robot::Link& link, std::size_t i);
 
  public:
+  /// The joint's inertia for its servo: that of the links below it, at least kLeastJointInertia.
+  double effectiveInertia(robot::JointId id) const {
+    return std::max(linkInertia(id), kLeastJointInertia);
+  }
+
   /// The joint's inertia about its axis at the start configuration: every link below it, with
   /// its mass at its centre (kg m^2; kg for a slider).
-  double effectiveInertia(robot::JointId id) const {
+  double linkInertia(robot::JointId id) const {
     const robot::Joint& j = robot_.joints()[static_cast<std::size_t>(id)];
     const Eigen::Isometry3d& frame = start_.link_poses[static_cast<std::size_t>(j.child)];
     const Eigen::Vector3d axis = frame.rotation() * j.axis;
@@ -208,7 +216,7 @@ class RobotWriter {
       inertia += axis.dot(R * inertial->inertia * R.transpose() * axis) +
                  inertial->mass * lever.squaredNorm();
     }
-    return std::max(inertia, kLeastJointInertia);
+    return inertia;
   }
 
  private:
@@ -305,10 +313,12 @@ std::string worldXml(const RobotModel& robot, const robot::Scene& scene,
   for (const robot::SceneObject& object : scene.objects) {
     if (!object.held_by && !contains(free_objects, object.name)) continue;
     for (const robot::Manipulator& m : robot.manipulators()) {
-      out << fmt::format(R"(<weld name="{}" body1="{}" body2="{}" active="false"/>)",
-                         weldName(object.name, m.name),
-                         linkBody(robot.links()[static_cast<std::size_t>(m.tip)].name),
-                         objectBody(object.name));
+      // stiff (a time constant of two steps): a grasp does not give
+      out << fmt::format(
+          R"(<weld name="{}" body1="{}" body2="{}" active="false" solref="{:.17g} 1" solimp="0.99 0.999 0.001"/>)",
+          weldName(object.name, m.name),
+          linkBody(robot.links()[static_cast<std::size_t>(m.tip)].name), objectBody(object.name),
+          2 * options.timestep_s);
     }
   }
   out << "</equality><actuator>" << writer.actuators() << "</actuator><sensor>";
@@ -334,18 +344,14 @@ struct SimulatedWorld::State {
   std::map<std::pair<std::string, std::string>, int> welds;  ///< (object, holder) -> equality
   std::map<std::string, std::string> holders;                ///< object -> its holder now
   struct SensorAddress {
-    int force = 0;   ///< sensordata address of the force
-    int torque = 0;  ///< and of the torque
-    int site = 0;    ///< its site
-    int body = 0;    ///< the site's body (the subtree below the sensor)
-    /// The subtree's centre of mass at the last three control steps, newest first: its
-    /// acceleration by finite differences (the links' inertia compensated, as a robot's F/T
-    /// driver does with its payload model).
-    std::array<Eigen::Vector3d, 3> com{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-                                       Eigen::Vector3d::Zero()};
-    int seen = 0;  ///< control steps recorded in com (up to 3)
+    int force = 0;           ///< sensordata address of the force
+    int torque = 0;          ///< and of the torque
+    int site = 0;            ///< its site
+    int body = 0;            ///< the site's body (the subtree below the sensor)
+    std::vector<int> below;  ///< the bodies of the subtree below the sensor, its own first
   };
   std::map<std::string, SensorAddress> sensors;
+  std::vector<mjtNum> jacobian;  ///< 3 x nv, row-major: a held object's centre's Jacobian
   Rng rng;
 
   State(const RobotModel& r, const SimOptions& o) : robot(r), options(o), rng(o.seed) {}
@@ -378,6 +384,20 @@ struct SimulatedWorld::State {
                                        data->xquat[4 * b + 2], data->xquat[4 * b + 3])
                         .toRotationMatrix();
     return pose;
+  }
+
+  /// Adds to qfrc_applied the joint torques that carry every held object's weight.
+  void compensatePayloads() {
+    for (const auto& [object, holder] : holders) {
+      const int body = object_bodies.at(object);
+      const int tip = model->eq_obj1id[welds.at({object, holder})];
+      jacobian.resize(static_cast<std::size_t>(3 * model->nv));
+      mj_jac(model, data, jacobian.data(), nullptr, data->xipos + 3 * body, tip);
+      const double lift = model->body_mass[body] * kGravity;
+      for (const int dof : robot_dofs) {
+        data->qfrc_applied[dof] += jacobian[static_cast<std::size_t>(2 * model->nv + dof)] * lift;
+      }
+    }
   }
 
   void weld(const std::string& object, const std::string& holder) {
@@ -464,7 +484,16 @@ SimulatedWorld::SimulatedWorld(const RobotModel& robot, const robot::Scene& scen
       if (s.model->sensor_objid[k] != site) continue;
       (s.model->sensor_type[k] == mjSENS_FORCE ? force : torque) = s.model->sensor_adr[k];
     }
-    s.sensors[sensor.name] = {force, torque, site, s.model->site_bodyid[site]};
+    State::SensorAddress address{force, torque, site, s.model->site_bodyid[site], {}};
+    for (int b = 0; b < s.model->nbody; ++b) {
+      for (int up = b; up > 0; up = s.model->body_parentid[up]) {
+        if (up == address.body) {
+          address.below.push_back(b);
+          break;
+        }
+      }
+    }
+    s.sensors[sensor.name] = address;
   }
 }
 
@@ -477,15 +506,11 @@ void SimulatedWorld::track(const Eigen::VectorXd& target) {
   if (target.size() != s.robot.dof()) throw UsageError("track: a target of the wrong size");
   for (int a = 0; a < s.model->nu; ++a) s.data->ctrl[a] = target[a];
   for (int k = 0; k < s.substeps; ++k) {
-    // gravity and Coriolis compensated, as a robot's controller does
+    // gravity and Coriolis compensated, the held objects' weight too (the payload model), as a
+    // robot's controller does
     for (const int dof : s.robot_dofs) s.data->qfrc_applied[dof] = s.data->qfrc_bias[dof];
+    s.compensatePayloads();
     mj_step(s.model, s.data);
-  }
-  for (auto& [name, a] : s.sensors) {
-    a.com[2] = a.com[1];
-    a.com[1] = a.com[0];
-    a.com[0] = Eigen::Vector3d(s.data->subtree_com + 3 * a.body);
-    a.seen = std::min(a.seen + 1, 3);
   }
 }
 
@@ -513,13 +538,16 @@ Wrench SimulatedWorld::sensor(const std::string& name) {
   Eigen::Matrix3d R;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) R(r, c) = s.data->site_xmat[9 * a.site + 3 * r + c];
-  const double below = s.model->body_subtreemass[a.body];
-  const double dt = 1 / s.options.control_rate_hz;
-  const Eigen::Vector3d acceleration =
-      a.seen == 3 ? Eigen::Vector3d((a.com[0] - 2 * a.com[1] + a.com[2]) / (dt * dt))
-                  : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d carried =
-      R.transpose() * (below * (acceleration + Eigen::Vector3d(0, 0, kGravity)));
+  // sum of m (a - g) over the links below, each at its centre (MuJoCo's accelerations carry
+  // the gravity offset): what they need to follow their motion against gravity
+  Eigen::Vector3d needed = Eigen::Vector3d::Zero();
+  mjtNum acceleration[6];
+  for (const int body : a.below) {
+    mj_objectAcceleration(s.model, s.data, mjOBJ_BODY, body, acceleration, 0);
+    needed += s.model->body_mass[body] *
+              Eigen::Vector3d(acceleration[3], acceleration[4], acceleration[5]);
+  }
+  const Eigen::Vector3d carried = R.transpose() * needed;
   Wrench w;
   // MuJoCo gives the parent's force on the site's body; what the links below do not need to
   // carry their weight and follow their motion is the contact's, on the child side.

@@ -407,7 +407,7 @@ class SampleChecker {
   std::optional<Violation> checkLimits(double t, const Eigen::VectorXd& q) const {
     for (int j = 0; j < robot_.dof(); ++j) {
       const double over = std::max(robot_.lowerLimits()[j] - q[j], q[j] - robot_.upperLimits()[j]);
-      if (over > 0)
+      if (over > options_.limit_tolerance)
         return Violation{ViolationKind::kJointLimit, t, "",
                          "joint limit of " + jointName(robot_, j), over};
     }

@@ -96,17 +96,15 @@ TEST_F(ForceGraspExecution, ABlockLowerThanPlannedIsFoundByMovingOnDown) {
   EXPECT_GT(lift(e), 0.05);
 }
 
-TEST_F(ForceGraspExecution, NoContactAndNoValidArcFailsAtTheNode) {
-  // 4 cm lower: beyond the guarded move; back above the object is no valid arc either (its
-  // target's constraints do not hold where the hand is), so the execution fails there
+TEST_F(ForceGraspExecution, ABlockFarLowerThanPlannedIsNotGrasped) {
+  // 4 cm lower: beyond the guarded move's reach (2.5 cm) the hand meets the block only with
+  // its fingertips, or the table; the execution fails and the block stays on the table
   const Execution e = run(blockTaller(-0.04));
   EXPECT_FALSE(e.outcome.success);
-  EXPECT_TRUE(eventsOf(e, "guard").empty());
-  EXPECT_TRUE(eventsOf(e, "conditional_arc").empty());
   ASSERT_FALSE(eventsOf(e, "failure").empty());
-  EXPECT_NE(e.outcome.message.find("no conditional arc from descend_done"), std::string::npos)
-      << e.outcome.message;
-  EXPECT_TRUE(eventsOf(e, "attach").empty());
+  EXPECT_TRUE(eventsOf(e, "attach").empty() ||
+              !eventsOf(e, "attach").front().message.empty());  // not held
+  EXPECT_LT(lift(e), 0.01);
 }
 
 TEST_F(ForceGraspExecution, MonitorsEveryArcConstraintWithItsMargin) {

@@ -41,6 +41,9 @@ struct ValidationOptions {
   /// Most a recorded object pose may differ from the derived one: metres of position plus
   /// radians of rotation.
   double object_pose_tolerance = 1e-6;
+  /// How far a joint may be beyond its position limit, rad (m): 0 for plans; an executed motion
+  /// presses a joint held at its limit a little past it.
+  double limit_tolerance = 0;
   /// Record every constraint's margin at every sample (ValidationReport::margins).
   bool record_margins = false;
 };
