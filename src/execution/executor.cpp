@@ -536,10 +536,12 @@ class Run {
   /// Holds the last target for settle_s, then checks the end node's constraints.
   void settle() {
     const double until = sim_.time() + options_.settle_s;
+    const double period = 1 / options_.sample_rate_hz;
+    double next_sample = sim_.time() + period;
     while (sim_.time() < until) {
       sim_.track(q_ref_);
       readSensors();
-      record();
+      if (sim_.time() >= next_sample - 1e-9) record(), next_sample += period;
     }
     const strategy::Node& end = graph_.nodes.back();
     double worst = std::numeric_limits<double>::infinity();
