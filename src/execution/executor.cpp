@@ -500,11 +500,14 @@ class Run {
     watched_.push_back(std::move(w));
   }
 
-  /// The active arcs' constraints: their from-node is the current node.
+  /// The active arcs' constraints: their from-node reached, their to-node not since.
   void monitor() {
     const double period = 1 / options_.monitor_rate_hz;
+    const auto& reached = execution_.node_times;
     for (const Watched& w : watched_) {
-      if (w.from == w.to || w.from != current_) continue;
+      if (w.from == w.to || !reached.count(w.from)) continue;
+      const auto to = reached.find(w.to);
+      if (to != reached.end() && to->second >= reached.at(w.from)) continue;
       evaluate(w, period);
     }
   }
