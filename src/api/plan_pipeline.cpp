@@ -75,8 +75,7 @@ void writePlannedStrategy(const std::filesystem::path& file, const PlannedStrate
 validation::ValidationReport checkTrajectory(const Problem& problem,
                                              const validation::Trajectory& trajectory,
                                              const validation::ValidationOptions& options) {
-  return validation::validate(problem.expanded, problem.robot, problem.scene, trajectory,
-                              options);
+  return validation::validate(problem.expanded, problem.robot, problem.scene, trajectory, options);
 }
 
 validation::Trajectory trajectoryOf(const PlannedStrategy& planned, const Problem& problem) {

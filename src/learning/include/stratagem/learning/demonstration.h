@@ -79,9 +79,9 @@ struct FilledGap {
 
 /// A demonstration: every series has one sample per entry of `times`.
 struct Demonstration {
-  std::string name;           ///< the file stem ("pour_01" for pour_01.csv)
+  std::string name;              ///< the file stem ("pour_01" for pour_01.csv)
   std::filesystem::path source;  ///< the CSV it was loaded from; empty when made in memory
-  std::vector<double> times;  ///< seconds, strictly increasing
+  std::vector<double> times;     ///< seconds, strictly increasing
   std::map<std::string, std::vector<PoseSample>> poses;        ///< by entity (object or H<n>)
   std::map<std::string, std::vector<Eigen::VectorXd>> joints;  ///< by hand G<n>: j0..jN, radians
   std::map<std::string, std::vector<Eigen::Vector3d>> forces;  ///< by sensor F<n>, newtons
