@@ -427,16 +427,16 @@ class Run {
 
   /// Whether every constraint holds on the simulated state now.
   bool holds(const std::vector<strategy::DomainConstraint>& constraints) {
+    if (constraints.empty()) return true;
+    const robot::Scene scene = sensedScene();
     return std::all_of(constraints.begin(), constraints.end(),
-                       [&](const auto& c) { return margin(c) >= 0; });
+                       [&](const auto& c) { return margin(c, scene) >= 0; });
   }
 
-  /// A constraint's margin on the simulated state now (the world's objects where the
-  /// simulation has them).
-  double margin(const strategy::DomainConstraint& c) {
-    const constraints::DomainConstraint resolved =
-        planning::resolveConstraint(robot_, sensedScene(), c);
-    robot::forwardKinematics(robot_, data_, sim_.configuration());
+  /// A constraint's margin on the simulated state now, in `scene` (sensedScene(), which also
+  /// left data_ at the simulated configuration).
+  double margin(const strategy::DomainConstraint& c, const robot::Scene& scene) {
+    const constraints::DomainConstraint resolved = planning::resolveConstraint(robot_, scene, c);
     Eigen::VectorXd value(resolved.dimension()), error(resolved.errorDimension());
     const constraints::EvaluationContext context{nullptr, 0, readings_};
     resolved.evaluate(robot_, data_, context, workspace_, value, error);
@@ -518,9 +518,10 @@ class Run {
   }
 
   void evaluate(const Watched& w, double period) {
+    const robot::Scene scene = sensedScene();
     for (std::size_t k = 0; k < w.constraints.size(); ++k) {
       MonitoredConstraint& entry = execution_.monitor[w.entries[k]];
-      const double m = margin(w.constraints[k]);
+      const double m = margin(w.constraints[k], scene);
       entry.min_margin = std::min(entry.min_margin, m);
       if (m < 0) entry.violated_s += period;
       ++entry.samples;
@@ -548,7 +549,8 @@ class Run {
     }
     const strategy::Node& end = graph_.nodes.back();
     double worst = std::numeric_limits<double>::infinity();
-    for (const auto& c : end.constraints) worst = std::min(worst, margin(c));
+    const robot::Scene scene = sensedScene();
+    for (const auto& c : end.constraints) worst = std::min(worst, margin(c, scene));
     ExecutionOutcome& outcome = execution_.outcome;
     outcome.success = worst >= -options_.end_tolerance;
     outcome.message = fmt::format(
