@@ -1,5 +1,6 @@
 // `stratagem plan`: plans a strategy on a robot in a scene and writes the trajectory.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -44,7 +45,7 @@ std::string summary(const planning::PlanStats& s) {
 void checkOptions(const PlanOptions& options) {
   const auto& names = planning::plannerNames();
   if (std::find(names.begin(), names.end(), options.planner) == names.end()) {
-    throw InputError({}, "unknown planner (known: tdcsp-birrt, tdcsp-rrt, birrt, ompl-projected)",
+    throw InputError({}, fmt::format("unknown planner (known: {})", fmt::join(names, ", ")),
                      "--planner", options.planner);
   }
   checkAsInput([&] { planning::checkParameters(options.parameters); }, "planner parameters");
