@@ -65,6 +65,7 @@ add_subdirectory(src/planning)
 add_subdirectory(src/experiments)
 add_subdirectory(src/demos)
 add_subdirectory(src/execution)
+add_subdirectory(src/viewer)
 add_subdirectory(src/api)
 add_subdirectory(src/cli)
 if(STRATAGEM_PYTHON)
@@ -75,6 +76,25 @@ endif()
 # PREFIX/share/stratagem/data, linked at BUILD/share/stratagem/data in the build tree.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/stratagem)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/share/stratagem/data SYMBOLIC)
+# The viewer's script (viewer/web, from npm): bundled by esbuild into one file that `view` and
+# `report` inline, found beside the binaries as the data is (api/data_directory.h).
+option(STRATAGEM_VIEWER "Bundle the viewer's script (needs node and viewer/web/node_modules)" ON)
+if(STRATAGEM_VIEWER)
+  find_program(NODE_EXECUTABLE node)
+  if(NOT NODE_EXECUTABLE OR NOT EXISTS ${PROJECT_SOURCE_DIR}/viewer/web/node_modules)
+    message(FATAL_ERROR "The viewer needs node and viewer/web/node_modules: run "
+                        "scripts/install-deps.sh (npm ci), or configure with -DSTRATAGEM_VIEWER=OFF")
+  endif()
+  file(GLOB viewer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/web/src/*.js)
+  set(STRATAGEM_VIEWER_SCRIPT ${PROJECT_BINARY_DIR}/share/stratagem/viewer/viewer.js)
+  add_custom_command(OUTPUT ${STRATAGEM_VIEWER_SCRIPT}
+    COMMAND ${NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/viewer/web/build.mjs ${STRATAGEM_VIEWER_SCRIPT}
+    DEPENDS ${viewer_sources} ${PROJECT_SOURCE_DIR}/viewer/web/build.mjs
+            ${PROJECT_SOURCE_DIR}/viewer/web/package-lock.json
+    COMMENT "Bundling the viewer's script (esbuild)")
+  add_custom_target(viewer_script ALL DEPENDS ${STRATAGEM_VIEWER_SCRIPT})
+  install(FILES ${STRATAGEM_VIEWER_SCRIPT} DESTINATION ${CMAKE_INSTALL_DATADIR}/stratagem/viewer)
+endif()
 install(TARGETS stratagem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stratagem/data)
 

@@ -18,6 +18,7 @@ stratagem_fuzzer(scene LIBS stratagem::robot)
 stratagem_fuzzer(robot_setup LIBS stratagem::robot)
 stratagem_fuzzer(urdf LIBS stratagem::robot)
 stratagem_fuzzer(trajectory LIBS stratagem::validation stratagem::robot)
+stratagem_fuzzer(execution LIBS stratagem::viewer stratagem::robot)
 stratagem_fuzzer(demonstration LIBS stratagem::learning)
 stratagem_fuzzer(segmenter LIBS stratagem::learning)
 

@@ -48,6 +48,8 @@ def gather(out):
         put(out, "urdf", f.read_text())
     for f in files("fuzz/seeds/trajectory/*.json"):
         put(out, "trajectory", f.read_text())
+    for f in files("fuzz/seeds/execution/*.json"):
+        put(out, "execution", f.read_text())
     for f in files("data/models/*.json"):
         put(out, "segmenter", f.read_text())
     csv = (ROOT / "fuzz/data/short_demo.csv").read_text().splitlines(keepends=True)

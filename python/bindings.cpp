@@ -23,6 +23,7 @@
 #include "stratagem/api/execute.h"
 #include "stratagem/api/pipelines.h"
 #include "stratagem/api/problem.h"
+#include "stratagem/api/view.h"
 #include "stratagem/core/error.h"
 #include "stratagem/learning/demonstration.h"
 #include "stratagem/planning/trajectory_writer.h"
@@ -334,6 +335,41 @@ Executed execute(const StrategyArg& strategy, const std::variant<Plan, Path>& tr
     return api::executeTrajectory(*result.problem, planned, request);
   });
   return result;
+}
+
+std::string view(const StrategyArg& strategy, const std::variant<Plan, Executed, Path>& motion,
+                 const std::optional<Path>& output, const RobotArg& robot, const SceneArg& scene,
+                 double rate, const std::string& title, const std::vector<Path>& package_paths) {
+  api::ViewRequest request;
+  request.options.rate_hz = rate;
+  request.title = title;
+  try {
+    viewer::checkViewOptions(request.options);
+  } catch (const UsageError& e) {
+    throw py::value_error(e.what());
+  }
+  RobotArg robot_arg = robot;
+  if (!robot_arg && !std::holds_alternative<Path>(motion)) {
+    const auto& problem = std::holds_alternative<Plan>(motion) ? std::get<Plan>(motion).problem
+                                                               : std::get<Executed>(motion).problem;
+    robot_arg = Robot{std::make_shared<const robot::RobotModel>(problem->robot)};
+  }
+  const auto problem = problemOf(strategy, robot_arg, scene, package_paths);
+  std::string html;
+  if (const auto* executed = std::get_if<Executed>(&motion)) {
+    const std::string text =
+        api::executionText(executed->executed, *executed->problem, executed->request);
+    html = api::executionPage(*problem, viewer::parseExecution(text, "<execution>", problem->robot),
+                              request);
+  } else if (const auto* path = std::get_if<Path>(&motion)) {
+    html = api::viewPage(*problem, *path, request);
+  } else {
+    const Plan& plan = std::get<Plan>(motion);
+    if (!plan.planned.solved()) throw py::value_error("the plan is not solved: nothing to view");
+    html = api::planPage(*problem, api::trajectoryOf(plan.planned, *problem), request);
+  }
+  if (output) api::writePage(*output, html);
+  return html;
 }
 
 /// A demonstration argument: loaded, or its CSV file.
@@ -917,6 +953,9 @@ PYBIND11_MODULE(_stratagem, m) {
         py::arg("robot") = py::none(), py::arg("scene") = py::none(), py::arg("world") = py::none(),
         py::arg("perturb") = py::none(), py::arg("seed") = 1, py::arg("replan") = true,
         py::arg("replan_budget") = 2.0, py::arg("package_paths") = std::vector<Path>{});
+  m.def("view", &view, py::arg("strategy"), py::arg("motion"), py::arg("output") = py::none(),
+        py::arg("robot") = py::none(), py::arg("scene") = py::none(), py::arg("rate") = 30.0,
+        py::arg("title") = "", py::arg("package_paths") = std::vector<Path>{});
   m.def("data_dir", &api::dataDirectory,
         "The shipped data folder (robots, scenes, strategies, models).");
 }

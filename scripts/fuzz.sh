@@ -12,7 +12,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build-fuzz
 seconds=${1:-60}
 shift || true
-all=(strategy scene robot_setup urdf trajectory demonstration segmenter)
+all=(strategy scene robot_setup urdf trajectory execution demonstration segmenter)
 harnesses=("$@")
 ((${#harnesses[@]} > 0)) || harnesses=("${all[@]}")
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package that stratagem's build, tests and demo need.
-# Idempotent: quiet when everything is there; runs apt-get update only when something is missing.
+# Idempotent: quiet when everything is there; runs apt-get update only when something is missing,
+# and npm ci (the viewer's scripts) only when viewer/web/package-lock.json is newer than its install.
 set -euo pipefail
 
 packages=(
@@ -24,17 +25,27 @@ packages=(
   python3 python3-dev pybind11-dev          # the Python module (import stratagem)
   python3-numpy python3-pytest              # its arrays and its tests
   python3-matplotlib                        # examples/python: plots
+  chromium                                  # the viewer's page tests (headless, SwiftShader WebGL)
 )
+# The viewer's scripts come from npm (viewer/web/package-lock.json): node and npm, unless there.
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
 done
-((${#missing[@]} == 0)) && exit 0
+if ((${#missing[@]} > 0)); then
+  echo "install-deps: installing ${missing[*]}"
+  sudo_cmd=()
+  ((EUID == 0)) || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
 
-echo "install-deps: installing ${missing[*]}"
-sudo_cmd=()
-((EUID == 0)) || sudo_cmd=(sudo)
-"${sudo_cmd[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
-  "${missing[@]}" >/dev/null
+# The viewer's npm packages, exactly as the lockfile pins them (again only when it changed).
+web=$(cd "$(dirname "$0")/../viewer/web" && pwd)
+if [[ ! $web/node_modules/.package-lock.json -nt $web/package-lock.json ]]; then
+  echo "install-deps: npm ci in viewer/web"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+fi

@@ -9,6 +9,7 @@ strategies from demonstrations and make synthetic ones::
     print(plan.status, plan.q.shape, plan.node_times)
     assert stratagem.check(strategy, plan).valid
     plan.save("pour_in.trajectory.json")
+    stratagem.view(strategy, plan, "pour_in.html")  # a page: robot, regions, graph, margins
 
 Bad input raises InputError (with file, line, column, key and value); a bad argument raises
 ValueError or TypeError. Ctrl-C (KeyboardInterrupt) stops a plan or demo_gen at once.
@@ -27,7 +28,7 @@ from ._stratagem import (Demonstration, Execution, InputError, Plan, Report, Rob
 
 __all__ = [
     "Demonstration", "Execution", "InputError", "Learned", "Plan", "Report", "Robot", "Scene",
-    "Strategy", "check", "data_dir", "demo_gen", "execute", "learn", "plan",
+    "Strategy", "check", "data_dir", "demo_gen", "execute", "learn", "plan", "view",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -141,3 +142,16 @@ def execute(strategy: Union[Strategy, PathLike], trajectory: Union[Plan, PathLik
     """
     return _stratagem.execute(strategy, trajectory, robot, scene, world, perturb, seed, replan,
                               replan_budget, [Path(p) for p in package_paths])
+
+
+def view(strategy: Union[Strategy, PathLike], motion: Union[Plan, Execution, PathLike],
+         output: Optional[PathLike] = None, robot: Union[Robot, PathLike, None] = None,
+         scene: Union[Scene, PathLike, None] = None, rate: float = 30.0, title: str = "",
+         package_paths: Sequence[PathLike] = ()) -> str:
+    """Draws a plan, an execution, or a trajectory or execution file as one self-contained web
+    page, as `stratagem view` does: the robot and scene over time, the active arcs' regions in
+    their frames (green while they hold), the strategy graph, the margins and, for an execution,
+    the sensed forces. Returns the page's HTML; with output, also writes it there.
+    """
+    return _stratagem.view(strategy, motion, None if output is None else Path(output), robot,
+                           scene, rate, title, [Path(p) for p in package_paths])

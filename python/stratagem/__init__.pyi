@@ -192,3 +192,8 @@ def execute(strategy: Union[Strategy, PathLike], trajectory: Union[Plan, PathLik
             world: Union[Scene, PathLike, None] = ..., perturb: Optional[int] = ...,
             seed: int = ..., replan: bool = ..., replan_budget: float = ...,
             package_paths: Sequence[PathLike] = ...) -> Execution: ...
+
+def view(strategy: Union[Strategy, PathLike], motion: Union[Plan, Execution, PathLike],
+         output: Optional[PathLike] = ..., robot: Union[Robot, PathLike, None] = ...,
+         scene: Union[Scene, PathLike, None] = ..., rate: float = ..., title: str = ...,
+         package_paths: Sequence[PathLike] = ...) -> str: ...

@@ -4,6 +4,6 @@ file(GLOB api_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 stratagem_module(api
   SOURCES ${api_sources}
   PUBLIC_DEPS stratagem::planning stratagem::validation stratagem::learning stratagem::demos
-              stratagem::execution
+              stratagem::execution stratagem::viewer
               stratagem::robot stratagem::strategy stratagem::core
   PRIVATE_DEPS fmt::fmt ${CMAKE_DL_LIBS})

@@ -32,6 +32,21 @@ std::filesystem::path thisBinary() {
   return error ? std::filesystem::path() : program;
 }
 
+/// The first share/stratagem/NAME folder in the binary's folder or one of its parents.
+std::filesystem::path sharedFolder(const std::string& name, const std::string& what,
+                                   const std::string& remedy) {
+  const std::filesystem::path binary = thisBinary();
+  std::filesystem::path folder = binary.parent_path();
+  for (int level = 0; level <= kParentsSearched && !folder.empty(); ++level) {
+    const std::filesystem::path candidate = folder / "share" / "stratagem" / name;
+    if (std::filesystem::is_directory(candidate)) return candidate;
+    if (folder == folder.parent_path()) break;
+    folder = folder.parent_path();
+  }
+  throw InputError({binary.string()}, "cannot find " + what + " (share/stratagem/" + name +
+                                          " beside this binary or above it): " + remedy);
+}
+
 }  // namespace
 
 std::filesystem::path dataDirectory() {
@@ -41,17 +56,18 @@ std::filesystem::path dataDirectory() {
     }
     return env;
   }
-  const std::filesystem::path binary = thisBinary();
-  std::filesystem::path folder = binary.parent_path();
-  for (int level = 0; level <= kParentsSearched && !folder.empty(); ++level) {
-    const std::filesystem::path candidate = folder / "share" / "stratagem" / "data";
-    if (std::filesystem::is_directory(candidate)) return candidate;
-    if (folder == folder.parent_path()) break;
-    folder = folder.parent_path();
-  }
-  throw InputError({binary.string()},
-                   "cannot find the shipped data (share/stratagem/data beside this binary or "
-                   "above it): reinstall, or set STRATAGEM_DATA to the data folder");
+  return sharedFolder("data", "the shipped data",
+                      "reinstall, or set STRATAGEM_DATA to the data folder");
+}
+
+std::filesystem::path viewerScript() {
+  const std::filesystem::path script =
+      sharedFolder("viewer", "the viewer's script",
+                   "build with node and npm installed (scripts/install-deps.sh), or reinstall") /
+      "viewer.js";
+  if (!std::filesystem::is_regular_file(script))
+    throw InputError({script.string()}, "the viewer's script is missing: rebuild or reinstall");
+  return script;
 }
 
 std::filesystem::path defaultSegmenter() { return dataDirectory() / "models" / "segmenter.json"; }

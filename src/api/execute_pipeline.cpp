@@ -58,13 +58,18 @@ ExecutedStrategy executeTrajectory(const Problem& problem, const validation::Tra
   return executed;
 }
 
-void writeExecution(const std::filesystem::path& file, const ExecutedStrategy& executed,
-                    const Problem& problem, const ExecuteRequest& request) {
+std::string executionText(const ExecutedStrategy& executed, const Problem& problem,
+                          const ExecuteRequest& request) {
   const bool given = request.world || request.world_scene;
   const execution::WorldRecord world{given ? std::nullopt : request.perturb_seed, problem.scene,
                                      executed.world};
-  writeFileAtomically(file, execution::executionJson(executed.execution, problem.loaded.name,
-                                                     problem.robot, request.options, world));
+  return execution::executionJson(executed.execution, problem.loaded.name, problem.robot,
+                                  request.options, world);
+}
+
+void writeExecution(const std::filesystem::path& file, const ExecutedStrategy& executed,
+                    const Problem& problem, const ExecuteRequest& request) {
+  writeFileAtomically(file, executionText(executed, problem, request));
 }
 
 void writeExecutedTrajectory(const std::filesystem::path& file, const ExecutedStrategy& executed,

@@ -37,6 +37,12 @@ class RobotModelBuilder {
   std::vector<std::pair<LinkId, LinkId>>& disabledPairs() { return model_.disabled_pairs_; }
   /// Position servo gains by joint name (the setup's `sim` section).
   std::map<std::string, double>& simGains() { return model_.sim_gains_; }
+  /// The URDF file read.
+  std::filesystem::path& urdfFile() { return model_.urdf_file_; }
+  /// The URDF's visual mesh file names, as written, and the files they resolve to.
+  std::map<std::string, std::filesystem::path>& visualMeshFiles() {
+    return model_.visual_mesh_files_;
+  }
   /// Fills the limit vectors from the joints and sorts the disabled pairs.
   void finish();
 

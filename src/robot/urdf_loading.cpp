@@ -305,6 +305,17 @@ class TreeReader {
              RobotModelBuilder& out)
       : urdf_(urdf), text_(text), meshes_(meshes), out_(out) {}
 
+  /// Records the file a visual's mesh resolves to (none when it resolves to no file: visuals
+  /// are for drawing only).
+  void addVisualMesh(const urdf::Visual& visual) {
+    if (!visual.geometry || visual.geometry->type != urdf::Geometry::MESH) return;
+    const std::string& uri = static_cast<const urdf::Mesh&>(*visual.geometry).filename;
+    try {
+      out_.visualMeshFiles()[uri] = meshes_.resolve(uri, {});
+    } catch (const InputError&) {  // left out of visualMeshFiles(): nothing is drawn
+    }
+  }
+
   /// Reads the tree from the root, then resolves mimic joints and numbers the active ones.
   void read() {
     addLink(*urdf_.getRoot(), -1);
@@ -331,6 +342,7 @@ class TreeReader {
         added.collisions.push_back(
             toShape(*link.collision_array[i], meshes_, text_.collision(link.name, i), link.name));
       }
+      for (const urdf::VisualSharedPtr& visual : link.visual_array) addVisualMesh(*visual);
       std::vector<urdf::JointSharedPtr> children = link.child_joints;
       std::sort(children.begin(), children.end(),
                 [&](const auto& a, const auto& b) { return rank(a->name) < rank(b->name); });
@@ -548,6 +560,7 @@ RobotModel readUrdfModel(const fs::path& urdf, const std::map<std::string, fs::p
   RobotModel model;
   RobotModelBuilder out(model);
   out.name() = parsed->getName();
+  out.urdfFile() = urdf;
   const MeshResolver meshes(urdf.parent_path(), packages, options);
   TreeReader(*parsed, index, meshes, out).read();
   out.disabledPairs() = adjacentPairs(model);

@@ -1,4 +1,4 @@
 stratagem_module(validation
   SOURCES trajectory.cpp constraint_conversion.cpp validator.cpp
-  PUBLIC_DEPS stratagem::strategy stratagem::constraints stratagem::robot
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS stratagem::strategy stratagem::constraints stratagem::robot nlohmann_json::nlohmann_json
+)

@@ -1,5 +1,7 @@
 #include "stratagem/validation/trajectory.h"
 
+#include "stratagem/validation/json_reading.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -12,137 +14,148 @@
 namespace stratagem::validation {
 namespace {
 
-using Json = nlohmann::json;
+using Json = JsonFile::Json;
 
-/// Throws the InputError of `problem` at `key` of the file.
-[[noreturn]] void fail(const std::string& file, const std::string& problem,
-                       const std::string& key) {
-  throw InputError(SourceLocation{file, 0, 0}, problem, key);
-}
-
-/// The member `name` of `object`; InputError when missing or not of the wanted kind.
-const Json& member(const Json& object, const std::string& name, const std::string& path,
-                   Json::value_t type, const std::string& file) {
-  const std::string key = path.empty() ? name : path + "." + name;
-  const auto it = object.find(name);
-  if (it == object.end()) fail(file, "missing member", key);
-  const bool number = type == Json::value_t::number_float && it->is_number();
-  if (!number && it->type() != type)
-    fail(file, std::string("expected ") + Json(type).type_name(), key);
-  return *it;
-}
-
-/// A finite number (JSON has no infinities, but a literal such as 1e999 overflows to one).
-double number(const Json& value, const std::string& key, const std::string& file) {
-  if (!value.is_number()) fail(file, "expected a number", key);
-  const double v = value.get<double>();
-  if (!std::isfinite(v)) fail(file, "expected a finite number", key);
-  return v;
-}
-
-std::vector<std::string> readJointNames(const Json& root, const robot::RobotModel& robot,
-                                        const std::string& file) {
-  const Json& names = member(root, "joint_names", "", Json::value_t::array, file);
-  const std::vector<std::string> expected = robot.jointNames();
-  std::vector<std::string> result;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string key = "joint_names[" + std::to_string(i) + "]";
-    if (!names[i].is_string()) fail(file, "expected a string", key);
-    result.push_back(names[i].get<std::string>());
-    if (i >= expected.size())
-      fail(file, "robot has only " + std::to_string(expected.size()) + " joints", key);
-    if (result.back() != expected[i])
-      fail(file, "joint '" + result.back() + "' differs from the robot's '" + expected[i] + "'",
-           key);
+std::vector<TrajectoryPoint> readPoints(const Json& root, int dof, const JsonFile& in) {
+  const Json& points = in.member(root, "points", "", Json::value_t::array);
+  if (points.empty()) in.fail("expected at least one point", "points");
+  std::vector<TrajectoryPoint> result;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string key = "points[" + std::to_string(i) + "]";
+    result.push_back(in.point(points[i], key, dof));
+    if (i > 0 && !(result[i].t > result[i - 1].t))
+      in.fail("times must strictly increase", key + ".t");
   }
-  if (result.size() != expected.size())
-    fail(file, "missing joint '" + expected[result.size()] + "'", "joint_names");
   return result;
 }
 
-/// `size` finite numbers of the array `name` of `value`.
-std::vector<double> readVector(const Json& value, const std::string& name, std::size_t size,
-                               const std::string& key, const std::string& file) {
-  const Json& array = member(value, name, key, Json::value_t::array, file);
-  if (array.size() != size)
-    fail(file, "expected " + std::to_string(size) + " numbers", key + "." + name);
-  std::vector<double> numbers;
-  for (std::size_t i = 0; i < size; ++i) {
-    numbers.push_back(number(array[i], key + "." + name + "[" + std::to_string(i) + "]", file));
-    if (!std::isfinite(numbers.back()))
-      fail(file, "expected a finite number", key + "." + name + "[" + std::to_string(i) + "]");
-  }
-  return numbers;
+}  // namespace
+
+std::string JsonFile::read(const std::filesystem::path& file, std::uintmax_t max_bytes) const {
+  std::ifstream in(file);
+  if (!in) fail("cannot read the file", "");
+  std::error_code error;
+  if (const auto bytes = std::filesystem::file_size(file, error); !error && bytes > max_bytes)
+    fail("file too large: " + std::to_string(bytes) + " bytes, at most " +
+             std::to_string(max_bytes) + " are read",
+         "");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
-/// A pose {"xyz": [3], "quat_wxyz": [4]} (the quaternion normalised).
-Eigen::Isometry3d readPose(const Json& value, const std::string& key, const std::string& file) {
-  if (!value.is_object()) fail(file, "expected an object with xyz and quat_wxyz", key);
-  const std::vector<double> xyz = readVector(value, "xyz", 3, key, file);
+Json JsonFile::parse(const std::string& text, const std::string& format) const {
+  Json root;
+  try {
+    root = Json::parse(text);
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number overflow
+    fail(std::string("invalid JSON: ") + e.what(), "");
+  }
+  if (!root.is_object()) fail("expected a JSON object", "");
+  if (member(root, "format", "", Json::value_t::string).get<std::string>() != format)
+    fail("expected \"" + format + "\"", "format");
+  return root;
+}
+
+void JsonFile::fail(const std::string& problem, const std::string& key) const {
+  throw InputError(SourceLocation{file_, 0, 0}, problem, key);
+}
+
+const Json& JsonFile::member(const Json& object, const std::string& name, const std::string& path,
+                             Json::value_t type) const {
+  const std::string key = path.empty() ? name : path + "." + name;
+  const auto it = object.find(name);
+  if (it == object.end()) fail("missing member", key);
+  const bool number = type == Json::value_t::number_float && it->is_number();
+  if (!number && it->type() != type) fail(std::string("expected ") + Json(type).type_name(), key);
+  return *it;
+}
+
+double JsonFile::number(const Json& value, const std::string& key) const {
+  if (!value.is_number()) fail("expected a number", key);
+  const double v = value.get<double>();
+  // JSON has no infinities, but a literal such as 1e999 overflows to one.
+  if (!std::isfinite(v)) fail("expected a finite number", key);
+  return v;
+}
+
+std::vector<double> JsonFile::numbers(const Json& value, const std::string& name, std::size_t size,
+                                      const std::string& key) const {
+  const Json& array = member(value, name, key, Json::value_t::array);
+  if (array.size() != size) fail("expected " + std::to_string(size) + " numbers", key + "." + name);
+  std::vector<double> result;
+  for (std::size_t i = 0; i < size; ++i)
+    result.push_back(number(array[i], key + "." + name + "[" + std::to_string(i) + "]"));
+  return result;
+}
+
+Eigen::Isometry3d JsonFile::pose(const Json& value, const std::string& key) const {
+  if (!value.is_object()) fail("expected an object with xyz and quat_wxyz", key);
+  const std::vector<double> xyz = numbers(value, "xyz", 3, key);
   for (std::size_t i = 0; i < 3; ++i) {
     if (!(std::abs(xyz[i]) <= kWorkspaceBoundMetres))
-      fail(file, "coordinate beyond the workspace bound (at most 1000 m from the origin per axis)",
+      fail("coordinate beyond the workspace bound (at most 1000 m from the origin per axis)",
            key + ".xyz[" + std::to_string(i) + "]");
   }
-  const std::vector<double> wxyz = readVector(value, "quat_wxyz", 4, key, file);
+  const std::vector<double> wxyz = numbers(value, "quat_wxyz", 4, key);
   Eigen::Quaterniond rotation(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
-  if (!(rotation.norm() > 1e-9)) fail(file, "a quaternion of norm 0", key + ".quat_wxyz");
+  if (!(rotation.norm() > 1e-9)) fail("a quaternion of norm 0", key + ".quat_wxyz");
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = rotation.normalized().toRotationMatrix();
   pose.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
   return pose;
 }
 
-TrajectoryPoint readPoint(const Json& value, const std::string& key, int dof,
-                          const std::string& file) {
-  if (!value.is_object()) fail(file, "expected an object", key);
+std::string JsonFile::optionalString(const Json& root, const std::string& name) const {
+  const auto it = root.find(name);
+  if (it == root.end()) return {};
+  if (!it->is_string()) fail("expected a string", name);
+  return it->get<std::string>();
+}
+
+std::vector<std::string> JsonFile::jointNames(const Json& root,
+                                              const robot::RobotModel& robot) const {
+  const Json& names = member(root, "joint_names", "", Json::value_t::array);
+  const std::vector<std::string> expected = robot.jointNames();
+  std::vector<std::string> result;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string key = "joint_names[" + std::to_string(i) + "]";
+    if (!names[i].is_string()) fail("expected a string", key);
+    result.push_back(names[i].get<std::string>());
+    if (i >= expected.size())
+      fail("robot has only " + std::to_string(expected.size()) + " joints", key);
+    if (result.back() != expected[i])
+      fail("joint '" + result.back() + "' differs from the robot's '" + expected[i] + "'", key);
+  }
+  if (result.size() != expected.size())
+    fail("missing joint '" + expected[result.size()] + "'", "joint_names");
+  return result;
+}
+
+TrajectoryPoint JsonFile::point(const Json& value, const std::string& key, int dof) const {
+  if (!value.is_object()) fail("expected an object", key);
   TrajectoryPoint point;
-  point.t = number(member(value, "t", key, Json::value_t::number_float, file), key + ".t", file);
-  const Json& q = member(value, "q", key, Json::value_t::array, file);
+  point.t = number(member(value, "t", key, Json::value_t::number_float), key + ".t");
+  const Json& q = member(value, "q", key, Json::value_t::array);
   if (static_cast<int>(q.size()) != dof)
-    fail(file, "expected " + std::to_string(dof) + " values, got " + std::to_string(q.size()),
+    fail("expected " + std::to_string(dof) + " values, got " + std::to_string(q.size()),
          key + ".q");
   point.q.resize(dof);
-  for (int j = 0; j < dof; ++j)
-    point.q[j] = number(q[j], key + ".q[" + std::to_string(j) + "]", file);
+  for (int j = 0; j < dof; ++j) point.q[j] = number(q[j], key + ".q[" + std::to_string(j) + "]");
   if (const auto objects = value.find("objects"); objects != value.end()) {
-    if (!objects->is_object()) fail(file, "expected an object", key + ".objects");
-    for (const auto& [name, pose] : objects->items()) {
-      point.objects[name] = readPose(pose, key + ".objects." + name, file);
-    }
+    if (!objects->is_object()) fail("expected an object", key + ".objects");
+    for (const auto& [name, pose_json] : objects->items())
+      point.objects[name] = pose(pose_json, key + ".objects." + name);
   }
   return point;
 }
 
-std::vector<TrajectoryPoint> readPoints(const Json& root, int dof, const std::string& file) {
-  const Json& points = member(root, "points", "", Json::value_t::array, file);
-  if (points.empty()) fail(file, "expected at least one point", "points");
-  std::vector<TrajectoryPoint> result;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::string key = "points[" + std::to_string(i) + "]";
-    result.push_back(readPoint(points[i], key, dof, file));
-    if (i > 0 && !(result[i].t > result[i - 1].t))
-      fail(file, "times must strictly increase", key + ".t");
-  }
-  return result;
-}
-
-std::map<std::string, double> readNodeTimes(const Json& root, const std::string& file) {
-  const Json& times = member(root, "node_times", "", Json::value_t::object, file);
+std::map<std::string, double> JsonFile::nodeTimes(const Json& root) const {
+  const Json& times = member(root, "node_times", "", Json::value_t::object);
   std::map<std::string, double> result;
-  for (const auto& [id, value] : times.items())
-    result[id] = number(value, "node_times." + id, file);
+  for (const auto& [id, value] : times.items()) result[id] = number(value, "node_times." + id);
   return result;
 }
-
-std::string optionalString(const Json& root, const std::string& name, const std::string& file) {
-  const auto it = root.find(name);
-  if (it == root.end()) return {};
-  if (!it->is_string()) fail(file, "expected a string", name);
-  return it->get<std::string>();
-}
-
-}  // namespace
 
 Eigen::VectorXd Trajectory::at(double t) const {
   if (t <= points.front().t) return points.front().q;
@@ -157,38 +170,20 @@ Eigen::VectorXd Trajectory::at(double t) const {
 
 Trajectory parseTrajectory(const std::string& text, const std::string& file,
                            const robot::RobotModel& robot) {
-  Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number overflow
-    fail(file, std::string("invalid JSON: ") + e.what(), "");
-  }
-  if (!root.is_object()) fail(file, "expected a JSON object", "");
-  const Json& format = member(root, "format", "", Json::value_t::string, file);
-  if (format.get<std::string>() != "stratagem.trajectory/1")
-    fail(file, "expected \"stratagem.trajectory/1\"", "format");
+  const JsonFile in(file);
+  const Json root = in.parse(text, "stratagem.trajectory/1");
   Trajectory trajectory;
-  trajectory.strategy = optionalString(root, "strategy", file);
-  trajectory.robot = optionalString(root, "robot", file);
-  trajectory.joint_names = readJointNames(root, robot, file);
-  trajectory.points = readPoints(root, robot.dof(), file);
-  trajectory.node_times = readNodeTimes(root, file);
+  trajectory.strategy = in.optionalString(root, "strategy");
+  trajectory.robot = in.optionalString(root, "robot");
+  trajectory.joint_names = in.jointNames(root, robot);
+  trajectory.points = readPoints(root, robot.dof(), in);
+  trajectory.node_times = in.nodeTimes(root);
   return trajectory;
 }
 
 Trajectory loadTrajectory(const std::filesystem::path& file, const robot::RobotModel& robot) {
-  std::ifstream in(file);
-  if (!in) fail(file.string(), "cannot read the file", "");
-  std::error_code error;
-  if (const auto bytes = std::filesystem::file_size(file, error);
-      !error && bytes > kMaxTrajectoryBytes)
-    fail(file.string(),
-         "file too large: " + std::to_string(bytes) + " bytes, at most " +
-             std::to_string(kMaxTrajectoryBytes) + " (256 MiB) are read",
-         "");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseTrajectory(text.str(), file.string(), robot);
+  return parseTrajectory(JsonFile(file.string()).read(file, kMaxTrajectoryBytes), file.string(),
+                         robot);
 }
 
 }  // namespace stratagem::validation

@@ -381,19 +381,26 @@ class SampleChecker {
   /// The first violation at (t, q); previous is the sample before, or null at the first one.
   std::optional<Violation> check(double t, const Eigen::VectorXd& q,
                                  const Eigen::VectorXd* previous, double dt) {
-    if (auto v = checkLimits(t, q)) return v;
+    // With check_to_end every constraint is evaluated (its margin recorded) whatever fails.
+    const bool to_end = options_.record_margins && options_.check_to_end;
+    std::optional<Violation> first;
+    const auto stop = [&](std::optional<Violation> v) {
+      if (!first) first = std::move(v);
+      return first.has_value() && !to_end;
+    };
+    if (stop(checkLimits(t, q))) return first;
     robot::forwardKinematics(robot_, data_, q);
     const std::size_t world = worldAt(t);
-    if (auto v = checkCollision(t, world)) return v;
+    if (stop(first ? std::nullopt : checkCollision(t, world))) return first;
     const constraints::EvaluationContext context{previous, previous ? dt : 0.0, {}};
     const double tolerance = options_.time_tolerance_s;
     for (const auto& span : worlds_[world].spans) {
       if (t < span.from - tolerance || t > span.to + tolerance) continue;
-      if (auto v = checkHeld(t, span, q)) return v;
+      if (stop(checkHeld(t, span, q))) return first;
       for (const auto& c : span.checked)
-        if (auto v = checkConstraint(t, span, c, context)) return v;
+        if (stop(checkConstraint(t, span, c, context))) return first;
     }
-    return std::nullopt;
+    return first;
   }
 
  private:
@@ -615,18 +622,20 @@ ValidationReport validate(const strategy::StrategyGraph& strategy, const robot::
   const std::vector<ContactSpan> contacts = makeContactSpans(strategy, trajectory);
   report.violation = checkTimes(strategy, trajectory, options.time_tolerance_s);
   if (!report.violation) report.violation = checkObjectPoses(robot, worlds, trajectory, options);
-  if (report.violation) return report;
+  const bool to_end = options.record_margins && options.check_to_end;
+  if (report.violation && !to_end) return report;
   SampleChecker checker(robot, worlds, contacts, options);
   VelocityChecker velocities(robot, trajectory, options);
   Eigen::VectorXd previous;
   double previous_t = 0;
   for (const double t : sampleTimes(robot, worlds, trajectory, options)) {
     const Eigen::VectorXd q = trajectory.at(t);
-    report.violation =
+    std::optional<Violation> violation =
         checker.check(t, q, report.samples > 0 ? &previous : nullptr, t - previous_t);
     ++report.samples;
-    if (!report.violation) report.violation = velocities.checkUpTo(t);
-    if (report.violation) break;
+    if (!violation) violation = velocities.checkUpTo(t);
+    if (!report.violation) report.violation = violation;
+    if (report.violation && !to_end) break;
     previous = q;
     previous_t = t;
   }

@@ -12,6 +12,10 @@ namespace stratagem::api {
 /// links BUILD/share/stratagem/data to the sources' data). InputError when there is none.
 std::filesystem::path dataDirectory();
 
+/// The viewer's script bundle: share/stratagem/viewer/viewer.js, found as the data folder is
+/// (beside the program or module, or above it). InputError when there is none.
+std::filesystem::path viewerScript();
+
 /// The shipped keyframe segmenter: dataDirectory() / "models/segmenter.json".
 std::filesystem::path defaultSegmenter();
 

@@ -41,6 +41,10 @@ robot::Scene executionWorld(const Problem& problem, const ExecuteRequest& reques
 ExecutedStrategy executeTrajectory(const Problem& problem, const validation::Trajectory& trajectory,
                                    const ExecuteRequest& request);
 
+/// The execution as `stratagem.execution/1` text.
+std::string executionText(const ExecutedStrategy& executed, const Problem& problem,
+                          const ExecuteRequest& request);
+
 /// Writes the execution as `stratagem.execution/1` (atomically).
 void writeExecution(const std::filesystem::path& file, const ExecutedStrategy& executed,
                     const Problem& problem, const ExecuteRequest& request);

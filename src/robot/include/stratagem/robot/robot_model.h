@@ -202,6 +202,13 @@ class RobotModel {
   }
   /// Whether links a and b are never checked against each other.
   bool collisionDisabled(LinkId a, LinkId b) const;
+  /// The URDF file the model was read from.
+  const std::filesystem::path& urdfFile() const { return urdf_file_; }
+  /// Every mesh `filename` of the URDF's visuals, exactly as written, with the file it resolves
+  /// to (as collision meshes resolve, LoadOptions); one that resolves to no file is left out.
+  const std::map<std::string, std::filesystem::path>& visualMeshFiles() const {
+    return visual_mesh_files_;
+  }
 
  private:
   friend class RobotModelBuilder;
@@ -215,6 +222,8 @@ class RobotModel {
   Eigen::VectorXd lower_, upper_, velocity_, start_;
   std::vector<std::pair<LinkId, LinkId>> disabled_pairs_;
   std::map<std::string, double> sim_gains_;
+  std::filesystem::path urdf_file_;
+  std::map<std::string, std::filesystem::path> visual_mesh_files_;
 };
 
 }  // namespace stratagem::robot

@@ -46,6 +46,9 @@ struct ValidationOptions {
   double limit_tolerance = 0;
   /// Record every constraint's margin at every sample (ValidationReport::margins).
   bool record_margins = false;
+  /// With record_margins, sample on past the first violation, so the margins cover the whole
+  /// trajectory (the report keeps the first violation).
+  bool check_to_end = false;
 };
 
 /// What a violation is about.

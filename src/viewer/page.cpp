@@ -1,0 +1,178 @@
+#include "stratagem/viewer/page.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <boost/archive/iterators/base64_from_binary.hpp>
+#include <boost/archive/iterators/transform_width.hpp>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "stratagem/core/error.h"
+#include "stratagem/core/file_output.h"
+#include "stratagem/strategy/dot_export.h"
+
+namespace stratagem::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+std::string readBytes(const fs::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError({file.string()}, "cannot read the " + what);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+/// The mesh format a page can parse, by the file's extension ("" when none).
+std::string meshFormat(const fs::path& file) {
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* known : {"stl", "dae", "obj"}) {
+    if (extension == std::string(".") + known) return known;
+  }
+  return "";
+}
+
+/// JSON text that no HTML parser reads as markup inside a script element: every "<" (only ever
+/// inside a JSON string) written as the escape \u003c.
+std::string jsonForScript(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+/// Script text with "</" written "<\/" and "<!--" written "<\!--" (both the same inside a
+/// JavaScript string, where minified code has them), so nothing ends the script element early.
+std::string scriptForScript(const std::string& script) {
+  std::string out;
+  out.reserve(script.size());
+  for (std::size_t i = 0; i < script.size(); ++i) {
+    out += script[i];
+    if (script[i] == '<' &&
+        (script.compare(i + 1, 1, "/") == 0 || script.compare(i + 1, 3, "!--") == 0))
+      out += '\\';
+  }
+  return out;
+}
+
+std::string htmlEscaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+/// A file name for this process's temporary files, unique per call.
+fs::path temporaryName(const std::string& suffix) {
+  static std::atomic<int> counter{0};
+  return fs::temp_directory_path() /
+         ("stratagem-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + suffix);
+}
+
+}  // namespace
+
+std::string pageHtml(const Json& data, const std::string& title, const std::string& script) {
+  return "<!doctype html><html><head><meta charset=\"utf-8\"><title>" + htmlEscaped(title) +
+         "</title></head><body>\n<script id=\"stratagem-data\" type=\"application/json\">" +
+         jsonForScript(data.dump(-1, ' ', false, Json::error_handler_t::replace)) +
+         "</script>\n<script>" + scriptForScript(script) + "</script></body></html>\n";
+}
+
+std::string graphSvg(const strategy::StrategyGraph& graph) {
+  if (std::system("command -v dot >/dev/null 2>&1") != 0)
+    throw InputError({}, "Graphviz's `dot` is not installed (scripts/install-deps.sh installs it)");
+  const fs::path dot = temporaryName(".dot"), svg = temporaryName(".svg");
+  {
+    std::ofstream out(dot);
+    out << strategy::toDot(graph);
+  }
+  const std::string command =
+      "dot -Tsvg '" + dot.string() + "' -o '" + svg.string() + "' 2>/dev/null";
+  const int status = std::system(command.c_str());
+  std::error_code ignored;
+  fs::remove(dot, ignored);
+  if (status != 0) {
+    fs::remove(svg, ignored);
+    throw InputError({},
+                     "Graphviz's `dot` failed to draw the strategy graph of '" + graph.name + "'");
+  }
+  std::string text = readBytes(svg, "graph drawn by dot");
+  fs::remove(svg, ignored);
+  const std::size_t start = text.find("<svg");
+  return start == std::string::npos ? text : text.substr(start);
+}
+
+std::string base64(const std::string& bytes) {
+  using namespace boost::archive::iterators;
+  using Encoder = base64_from_binary<transform_width<std::string::const_iterator, 6, 8>>;
+  std::string out(Encoder(bytes.begin()), Encoder(bytes.end()));
+  out.append((3 - bytes.size() % 3) % 3, '=');
+  return out;
+}
+
+Json robotAssets(const robot::RobotModel& robot) {
+  Json meshes = Json::object();
+  for (const auto& [uri, file] : robot.visualMeshFiles()) {
+    const std::string format = meshFormat(file);
+    if (format.empty()) continue;
+    meshes[uri] = {{"format", format}, {"base64", base64(readBytes(file, "mesh of " + uri))}};
+  }
+  return {{"name", robot.name()},
+          {"urdf", readBytes(robot.urdfFile(), "URDF")},
+          {"meshes", std::move(meshes)},
+          {"joint_names", robot.jointNames()}};
+}
+
+Json objectShapes(const robot::Scene& scene) {
+  static constexpr const char* kPalette[] = {"#8c6d31", "#4e79a7", "#e15759", "#76b7b2",
+                                             "#edc948", "#b07aa1", "#ff9da7", "#9c755f"};
+  Json objects = Json::array();
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const robot::CollisionShape& shape = scene.objects[i].shape;
+    Json json;
+    switch (shape.kind) {
+      case robot::CollisionShape::Kind::kBox:
+        json = {{"type", "box"}, {"size", {shape.size.x(), shape.size.y(), shape.size.z()}}};
+        break;
+      case robot::CollisionShape::Kind::kSphere:
+        json = {{"type", "sphere"}, {"radius", shape.size.x()}};
+        break;
+      case robot::CollisionShape::Kind::kCylinder:
+        json = {{"type", "cylinder"}, {"radius", shape.size.x()}, {"length", shape.size.y()}};
+        break;
+      case robot::CollisionShape::Kind::kMesh:
+        continue;  // scenes have no meshes (robot::loadScene)
+    }
+    objects.push_back({{"name", scene.objects[i].name},
+                       {"shape", std::move(json)},
+                       {"origin", {0, 0, 0, 1, 0, 0, 0}},
+                       {"color", kPalette[i % std::size(kPalette)]}});
+  }
+  return objects;
+}
+
+}  // namespace stratagem::viewer
