@@ -32,9 +32,12 @@ std::optional<planning::Plan> planAttempt(const robot::RobotModel& robot, const 
   plan_options.planner = options.planner;
   plan_options.parameters = options.parameters;
   plan_options.parameters.seed = seed;
-  planning::Plan plan = planning::planStrategy(
-      robot, scene, expanded, start, plan_options,
-      Termination::timeBudget(options.budget_s).withCancelFlag(options.cancel));
+  Termination termination =
+      Termination::timeBudget(options.budget_s).withCancelFlag(options.cancel);
+  if (options.max_iterations > 0)
+    termination = termination.withIterationCap(options.max_iterations);
+  planning::Plan plan =
+      planning::planStrategy(robot, scene, expanded, start, plan_options, termination);
   if (!plan.solved() || plan.configurations.size() < 2) return std::nullopt;
   if (options.shortcut_attempts > 0) {
     planning::ShortcutOptions shortcut;

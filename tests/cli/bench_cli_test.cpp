@@ -46,10 +46,11 @@ TEST(BenchCliTest, SigintStopsItAndResumeRunsWhatIsMissing) {
   const std::string json_file = (dir.path() / "bench.json").string();
   // SIGINT a moment after it starts
   const std::string out = (dir.path() / "out").string();
-  const int status = std::system(("'" + std::string(STRATAGEM_EXE) + "' bench --suite '" + suite +
-                                  "' --runs 40 --threads 1 --json '" + json_file + "' >'" + out +
-                                  "' 2>/dev/null & pid=$!; sleep 1; kill -INT $pid; wait $pid")
-                                     .c_str());
+  const int status =
+      std::system(("'" + std::string(STRATAGEM_EXE) + "' bench --suite '" + suite +
+                   "' --runs 40 --threads 1 --budget 600 --json '" + json_file + "' >'" + out +
+                   "' 2>/dev/null & pid=$!; sleep 1; kill -INT $pid; wait $pid")
+                      .c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130) << readFile(out);
   EXPECT_NE(readFile(out).find("interrupted"), std::string::npos) << readFile(out);
@@ -57,8 +58,9 @@ TEST(BenchCliTest, SigintStopsItAndResumeRunsWhatIsMissing) {
   const auto partial = nlohmann::json::parse(readFile(json_file));  // a whole file
   const int finished = partial.at("rows").at(0).at("runs").get<int>();
   EXPECT_LT(finished, 40);
-  const RunResult resumed = runStratagem("bench --suite '" + suite +
-                                         "' --runs 40 --threads 2 --resume '" + json_file + "'");
+  const RunResult resumed =
+      runStratagem("bench --suite '" + suite + "' --runs 40 --threads 2 --budget 600 --resume '" +
+                   json_file + "'");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
   EXPECT_NE(resumed.out.find("40/40 (100%)"), std::string::npos) << resumed.out;
   const std::string log = readFile(json_file + ".runs.jsonl");

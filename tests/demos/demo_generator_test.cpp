@@ -40,7 +40,8 @@ DemoGenOptions fewDemos(int count, std::uint64_t seed) {
   options.count = count;
   options.seed = seed;
   options.name = "demo";
-  options.budget_s = 60;
+  options.budget_s = 3600;  // the cap decides: the same files however slow the build
+  options.max_iterations = 1'000'000;
   return options;
 }
 
@@ -256,7 +257,7 @@ TEST(HumanTimingTest, DurationsNoHumanTimingKeepsAreKeptAllTheSame) {
   options.parameters.seed = 4;
   const planning::Plan plan = planning::planStrategy(
       task.robot, task.scene, task.expanded, robot::startConfiguration(task.robot, task.scene),
-      options, Termination::timeBudget(60));
+      options, Termination::iterationCap(1'000'000));
   ASSERT_TRUE(plan.solved());
   for (auto& arc : task.expanded.arcs) {
     const double d =

@@ -41,6 +41,9 @@ struct DemoGenOptions {
   NoiseOptions noise;                   ///< sensor noise
   std::string planner = "tdcsp-birrt";  ///< a name of planning::plannerNames()
   double budget_s = 20;                 ///< planning time budget of one attempt, seconds (> 0)
+  /// Iteration cap of one attempt (0: none). A cap rather than the clock gives the same files
+  /// for the same seed on any machine, however slow (a sanitizer build).
+  std::uint64_t max_iterations = 0;
   /// The planner's parameters; the seed is replaced by one derived from `seed`, the
   /// demonstration's index and the attempt.
   planning::PlannerParameters parameters;
