@@ -32,7 +32,9 @@ print(next(e["t"] for e in events if e["kind"] in ("guard", "conditional_arc")))
   "$out/force_grasp.execution.json")
 shot "$out/force_grasp_run.html" "$images/force_grasp_contact.png" --time "$contact"
 
-$exe bench --planners tdcsp-birrt,tdcsp-rrt --runs 10 --budget 5 --json "$out/bench.json" >/dev/null
+status=0  # 1: some run found no plan within the budget, which the report shows
+$exe bench --planners tdcsp-birrt,tdcsp-rrt --runs 10 --budget 5 --json "$out/bench.json" >/dev/null || status=$?
+((status <= 1)) || exit "$status"
 $exe report "$out/bench.json" -o "$out/bench.html" >/dev/null
 shot "$out/bench.html" "$images/bench_report.png"
 echo "screenshots: $images/pour_in_tilt.png $images/force_grasp_contact.png $images/bench_report.png"

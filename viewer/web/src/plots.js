@@ -115,7 +115,7 @@ function forceChart(container, name, sensor, events, spans, range) {
     borderWidth: 1.5,
   }));
   const annotations = { ...eventLines(events), ...thresholdLines(sensor.thresholds ?? [], spans) };
-  return timeChart(container, { title: `force at ${name} (sensor frame)`, yTitle: 'force (N)', datasets, annotations, range });
+  return timeChart(container, { title: `force at ${name} (in frame ${sensor.frame ?? name})`, yTitle: 'force (N)', datasets, annotations, range });
 }
 
 /** Emphasises the margin series whose `where` is in `active`, fades the others. */

@@ -25,7 +25,8 @@ const UNKNOWN_COLOR = '#9a9a9a';
 const OPACITY = 0.35;
 const DIRECTION_LENGTH = 0.15; // m, the display length of a direction cone
 const CONE_HEIGHT = 0.3; // m, a position cone's height when params.z gives none
-const OPEN_BOX = 0.5; // m, where a box's unbounded side is cut, about the frame origin
+const OPEN_BOX = 0.3; // m, where a box unbounded both ways along an axis is cut, about the frame origin
+const SLAB = 0.01; // m, the thickness drawn beyond a half-space's bound
 const OPEN_CYLINDER = 0.5; // m, where a cylinder's unbounded end is cut
 const WIDEST_CONE = 1.4; // rad; wider half angles are drawn as a spherical cap
 
@@ -34,10 +35,14 @@ function upper(bound) {
   return Array.isArray(bound) ? bound[1] : (bound ?? null);
 }
 
-/** A box from `min`/`max`, unbounded sides cut at ±OPEN_BOX. */
+/**
+ * A box from `min`/`max`. Along an axis unbounded on both sides it spans ±OPEN_BOX about the
+ * frame origin; along an axis bounded on one side only (a half-space: above a table top) it is
+ * a SLAB thick beyond its bound, so the boundary is drawn, not a block of space.
+ */
 function boxGeometry({ min, max }) {
-  const lo = min.map((v) => v ?? -OPEN_BOX);
-  const hi = max.map((v, k) => v ?? Math.max(OPEN_BOX, lo[k] + OPEN_BOX));
+  const lo = min.map((v, k) => v ?? (max[k] === null ? -OPEN_BOX : max[k] - SLAB));
+  const hi = max.map((v, k) => v ?? (min[k] === null ? OPEN_BOX : min[k] + SLAB));
   const size = hi.map((v, k) => Math.max(v - lo[k], 1e-4));
   const geometry = new BoxGeometry(...size);
   return geometry.translate(...lo.map((v, k) => v + size[k] / 2));
