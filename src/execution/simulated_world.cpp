@@ -12,6 +12,7 @@
 
 #include "stratagem/core/error.h"
 #include "stratagem/core/pose.h"
+#include "stratagem/core/xml_text.h"
 #include "stratagem/robot/kinematics.h"
 
 namespace stratagem::execution {
@@ -39,37 +40,13 @@ constexpr double kTouch = 1e-3;
 /// Standard gravity, m/s^2 (the MJCF's and the sensors' compensation).
 constexpr double kGravity = 9.81;
 
-/// Text safe inside an XML attribute.
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-std::string linkBody(const std::string& link) { return escaped("link:" + link); }
-std::string jointName(const std::string& joint) { return escaped("joint:" + joint); }
-std::string objectBody(const std::string& object) { return escaped("object:" + object); }
+std::string linkBody(const std::string& link) { return xmlEscaped("link:" + link); }
+std::string jointName(const std::string& joint) { return xmlEscaped("joint:" + joint); }
+std::string objectBody(const std::string& object) { return xmlEscaped("object:" + object); }
 std::string weldName(const std::string& object, const std::string& holder) {
-  return escaped("weld:" + object + ":" + holder);
+  return xmlEscaped("weld:" + object + ":" + holder);
 }
-std::string sensorSite(const std::string& sensor) { return escaped("sensor:" + sensor); }
+std::string sensorSite(const std::string& sensor) { return xmlEscaped("sensor:" + sensor); }
 
 std::string numbers(const Eigen::VectorXd& v) {
   std::string text;
@@ -230,9 +207,9 @@ class RobotWriter {
 std::string RobotWriter::meshAsset(const robot::Link& link, std::size_t i) {
   const CollisionShape& shape = link.collisions[i];
   if (shape.kind != CollisionShape::Kind::kMesh) return "";
-  const std::string name = escaped("mesh:" + link.name + ":" + std::to_string(i));
+  const std::string name = xmlEscaped("mesh:" + link.name + ":" + std::to_string(i));
   assets_ += fmt::format(R"(<mesh name="{}" file="{}" scale="{}"/>)", name,
-                         escaped(shape.mesh.string()), numbers(shape.mesh_scale));
+                         xmlEscaped(shape.mesh.string()), numbers(shape.mesh_scale));
   return name;
 }
 
@@ -289,7 +266,7 @@ std::string worldXml(const RobotModel& robot, const robot::Scene& scene,
   RobotWriter writer(robot, start, options);
   std::ostringstream out;
   out << fmt::format(R"(<mujoco model="{}"><compiler angle="radian" inertiafromgeom="auto"/>)",
-                     escaped(robot.name()));
+                     xmlEscaped(robot.name()));
   out << fmt::format(R"(<option timestep="{:.17g}" gravity="0 0 {:.17g}"/>)", options.timestep_s,
                      -kGravity);
   out << R"(<size njmax="4000" nconmax="1000"/>)";

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "stratagem/core/error.h"
-#include "stratagem/core/file_output.h"
+#include "stratagem/core/xml_text.h"
 #include "stratagem/strategy/dot_export.h"
 
 namespace stratagem::viewer {
@@ -66,26 +66,6 @@ std::string scriptForScript(const std::string& script) {
   return out;
 }
 
-std::string htmlEscaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 /// A file name for this process's temporary files, unique per call.
 fs::path temporaryName(const std::string& suffix) {
   static std::atomic<int> counter{0};
@@ -96,7 +76,7 @@ fs::path temporaryName(const std::string& suffix) {
 }  // namespace
 
 std::string pageHtml(const Json& data, const std::string& title, const std::string& script) {
-  return "<!doctype html><html><head><meta charset=\"utf-8\"><title>" + htmlEscaped(title) +
+  return "<!doctype html><html><head><meta charset=\"utf-8\"><title>" + xmlEscaped(title) +
          "</title></head><body>\n<script id=\"stratagem-data\" type=\"application/json\">" +
          jsonForScript(data.dump(-1, ' ', false, Json::error_handler_t::replace)) +
          "</script>\n<script>" + scriptForScript(script) + "</script></body></html>\n";
