@@ -11,6 +11,5 @@ stratagem_test(viewer_tests
 if(STRATAGEM_VIEWER)
   add_test(NAME viewer_page_tests
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/page_tests.sh $<TARGET_FILE:stratagem>)
-  set_tests_properties(viewer_page_tests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200
-                                                    PROCESSORS 2 RUN_SERIAL TRUE)
+  set_tests_properties(viewer_page_tests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
 endif()
