@@ -58,10 +58,16 @@ std::string speedUp(const PaperFigure* figure, const RowSummary& row) {
   return ratio >= 10 ? fmt::format("{:.0f}x", ratio) : fmt::format("{:.2g}x", ratio);
 }
 
+/// The median planning time over the median time of checking the answer ("" without both).
+std::string planOverCheck(const RowSummary& row) {
+  if (!row.time || !row.check_median_s || *row.check_median_s <= 0) return "";
+  return fmt::format("{:.0f}x", row.time->median / *row.check_median_s);
+}
+
 std::vector<std::vector<std::string>> tableCells(const Suite& suite, const BenchResult& result) {
   std::vector<std::vector<std::string>> cells{{"experiment", "planner", "success", "paper",
                                                "median s", "p10 s", "p90 s", "paper s", "speed-up",
-                                               "refused by check"}};
+                                               "plan/check", "refused by check"}};
   for (const RowSummary& row : result.rows) {
     const Experiment& experiment = suite.experiments[row.experiment];
     const PaperFigure* figure = paperFigureFor(experiment, row.planner);
@@ -75,7 +81,7 @@ std::vector<std::vector<std::string>> tableCells(const Suite& suite, const Bench
              : fmt::format("{}/{} ({})", row.successes, row.runs, percent(row.successRate())),
          paperSuccess(figure), row.time ? seconds(row.time->median) : "–",
          row.time ? seconds(row.time->p10) : "–", row.time ? seconds(row.time->p90) : "–",
-         paperTime(figure), speedUp(figure, row), std::to_string(row.invalid)});
+         paperTime(figure), speedUp(figure, row), planOverCheck(row), std::to_string(row.invalid)});
   }
   return cells;
 }
@@ -149,6 +155,7 @@ nlohmann::json runJson(const Suite& suite, const RunOutcome& run) {
           {"status", planning::toString(run.status)},
           {"valid", run.valid},
           {"time_s", run.time_s},
+          {"check_s", run.check_s},
           {"iterations", run.stats.iterations},
           {"tree_nodes", run.stats.tree_nodes},
           {"path_digest", fmt::format("{:016x}", run.path_digest)},
@@ -174,6 +181,7 @@ std::string benchJson(const Suite& suite, const BenchResult& result, const Bench
                                                 {"p10", row.time->p10},
                                                 {"p90", row.time->p90}}
                                : nlohmann::json(nullptr);
+    if (row.check_median_s) entry["check_s"] = {{"median", *row.check_median_s}};
     if (const PaperFigure* figure = paperFigureFor(experiment, row.planner)) {
       entry["paper"] = paperJson(*figure);
     }
@@ -216,6 +224,7 @@ std::optional<RunOutcome> runOfLine(const Suite& suite, const std::string& text,
   run.status = statusNamed(line.at("status").get<std::string>(), where);
   run.valid = line.at("valid").get<bool>();
   run.time_s = line.at("time_s").get<double>();
+  run.check_s = line.value("check_s", 0.0);  // logs written before it was measured lack it
   run.stats.iterations = line.at("iterations").get<std::uint64_t>();
   run.stats.tree_nodes = line.at("tree_nodes").get<std::size_t>();
   run.failure = line.at("failure").get<std::string>();

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "stratagem/core/error.h"
 #include "stratagem/core/termination.h"
@@ -74,20 +75,24 @@ std::vector<Job> jobsOf(const Suite& suite, const BenchOptions& options) {
   return jobs;
 }
 
-/// The validator's verdict on a solved plan: empty when valid, else the first violation.
-std::string violationOf(const LoadedExperiment& loaded, const planning::Plan& plan,
-                        const Job& job) {
+/// The validator's verdict on a solved plan (empty when valid, else the first violation) and the
+/// seconds the check itself took (the trajectory file's text aside).
+std::pair<std::string, double> violationOf(const LoadedExperiment& loaded,
+                                           const planning::Plan& plan, const Job& job) {
   const std::string json =
       planning::trajectoryJson(planning::toTimedPath(plan), loaded.expanded.name, loaded.robot,
                                {job.planner, job.seed, plan.stats});
   const validation::Trajectory trajectory =
       validation::parseTrajectory(json, "(planned trajectory)", loaded.robot);
+  const Clock::time_point began = Clock::now();
   const validation::ValidationReport report =
       validation::validate(loaded.expanded, loaded.robot, loaded.scene, trajectory);
-  if (report.valid()) return {};
+  const double check_s = secondsSince(began);
+  if (report.valid()) return {"", check_s};
   const validation::Violation& v = *report.violation;
-  return fmt::format("check: {} at {:.3f} s{}{}", validation::toString(v.kind), v.time,
-                     v.where.empty() ? "" : ", " + v.where, v.what.empty() ? "" : ": " + v.what);
+  return {fmt::format("check: {} at {:.3f} s{}{}", validation::toString(v.kind), v.time,
+                      v.where.empty() ? "" : ", " + v.where, v.what.empty() ? "" : ": " + v.what),
+          check_s};
 }
 
 /// FNV-1a over the bytes of every configuration and every node's tick, in order.
@@ -126,10 +131,10 @@ RunOutcome runOne(const LoadedExperiment& loaded, const Job& job, const BenchOpt
   const planning::Plan plan = planning::planStrategy(
       loaded.robot, loaded.scene, loaded.expanded, loaded.start, plan_options,
       Termination::timeBudget(options.budget_s).withCancelFlag(options.cancel));
-  RunOutcome outcome{job.experiment, job.planner,         job.seed,  plan.status, false,
-                     plan.message,   secondsSince(began), plan.stats};
+  RunOutcome outcome{job.experiment, job.planner,         job.seed, plan.status, false,
+                     plan.message,   secondsSince(began), 0,        plan.stats};
   if (plan.solved()) {
-    outcome.failure = violationOf(loaded, plan, job);
+    std::tie(outcome.failure, outcome.check_s) = violationOf(loaded, plan, job);
     outcome.valid = outcome.failure.empty();
     outcome.path_digest = pathDigest(plan);
   } else if (outcome.failure.empty()) {
@@ -221,13 +226,14 @@ RowSummary summarizeRow(const std::vector<RunOutcome>& runs, std::size_t experim
   RowSummary row;
   row.experiment = experiment;
   row.planner = planner;
-  std::vector<double> times;
+  std::vector<double> times, checks;
   for (const RunOutcome& run : runs) {
     if (run.experiment != experiment || run.planner != planner) continue;
     ++row.runs;
     if (run.success()) {
       ++row.successes;
       times.push_back(run.time_s);
+      if (run.check_s > 0) checks.push_back(run.check_s);
       continue;
     }
     if (run.status == planning::PlanStatus::kSolved) ++row.invalid;
@@ -239,6 +245,7 @@ RowSummary summarizeRow(const std::vector<RunOutcome>& runs, std::size_t experim
   if (!times.empty()) {
     row.time = TimeSummary{quantile(times, 0.5), quantile(times, 0.1), quantile(times, 0.9)};
   }
+  if (!checks.empty()) row.check_median_s = quantile(checks, 0.5);
   return row;
 }
 

@@ -51,6 +51,8 @@ TEST(BenchRunnerTest, PlansChecksAndSummarisesEveryRow) {
     EXPECT_EQ(row.successes, 2) << row.planner << ": " << row.first_failure;
     EXPECT_EQ(row.invalid, 0);
     ASSERT_TRUE(row.time.has_value());
+    ASSERT_TRUE(row.check_median_s.has_value());  // every solution is checked, and timed
+    EXPECT_GT(*row.check_median_s, 0);
     EXPECT_LE(row.time->p10, row.time->median);
     EXPECT_LE(row.time->median, row.time->p90);
   }
@@ -118,9 +120,10 @@ TEST(BenchRunnerTest, SummaryCountsFailuresOfEachKind) {
   const bool valid[] = {true, true, false, false, false};
   const double times[] = {1.0, 3.0, 0.5, 20.0, 0.0};
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    runs[i] = {0, "tdcsp-birrt", i + 1, statuses[i], valid[i], valid[i] ? "" : "why", times[i], {}};
+    runs[i] = {0, "tdcsp-birrt", i + 1, statuses[i], valid[i], valid[i] ? "" : "why", times[i], 0,
+               {}};
   }
-  runs.push_back({1, "tdcsp-birrt", 1, planning::PlanStatus::kSolved, true, "", 9.0, {}});
+  runs.push_back({1, "tdcsp-birrt", 1, planning::PlanStatus::kSolved, true, "", 9.0, 0, {}});
   const RowSummary row = summarizeRow(runs, 0, "tdcsp-birrt");
   EXPECT_EQ(row.runs, 5);
   EXPECT_EQ(row.successes, 2);

@@ -24,9 +24,12 @@ struct RunOutcome {
   std::string planner;         ///< planner name
   std::uint64_t seed = 0;      ///< the run's seed
   planning::PlanStatus status = planning::PlanStatus::kTimeout;  ///< the planner's verdict
-  bool valid = false;         ///< solved, and the validator found nothing wrong
-  std::string failure;        ///< why it is not a success: status message or violation
-  double time_s = 0;          ///< wall time of planning the strategy, seconds
+  bool valid = false;   ///< solved, and the validator found nothing wrong
+  std::string failure;  ///< why it is not a success: status message or violation
+  double time_s = 0;    ///< wall time of planning the strategy, seconds
+  /// Wall time the independent validator took to check the planner's raw path (solved runs;
+  /// 0 otherwise), seconds: the cost of merely proving the answer.
+  double check_s = 0;
   planning::PlanStats stats;  ///< what the planner did
   /// A digest of the solved path (every configuration's bits and every node tick; 0 when not
   /// solved): equal digests, the same plan.
@@ -51,7 +54,9 @@ struct RowSummary {
   int invalid = 0;                  ///< solved, but the validator found a violation
   int unsupported = 0;              ///< the planner cannot plan this experiment
   std::optional<TimeSummary> time;  ///< of the successful runs; none without a success
-  std::string first_failure;        ///< seed and reason of the first failed run, if any
+  /// Median check_s of the successful runs (none without a success or a check time).
+  std::optional<double> check_median_s;
+  std::string first_failure;  ///< seed and reason of the first failed run, if any
   /// successes / runs (0 for no runs).
   double successRate() const { return runs > 0 ? static_cast<double>(successes) / runs : 0.0; }
 };
