@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "stratagem/core/error.h"
 #include "stratagem/core/xml_text.h"
@@ -27,14 +28,50 @@ std::string readBytes(const fs::path& file, const std::string& what) {
   return bytes.str();
 }
 
-/// The mesh format a page can parse, by the file's extension ("" when none).
-std::string meshFormat(const fs::path& file) {
+/// The format a page can read of a file, by its extension, among `known` ("" when none).
+std::string formatOf(const fs::path& file, std::initializer_list<const char*> known) {
   std::string extension = file.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* known : {"stl", "dae", "obj"}) {
-    if (extension == std::string(".") + known) return known;
+  for (const char* format : known) {
+    if (extension == std::string(".") + format)
+      return format == std::string("jpeg") ? "jpg" : format;
   }
   return "";
+}
+
+/// The image files a COLLADA text names (`<init_from>` of a PNG or JPEG, relative to it).
+std::vector<std::string> colladaImages(const std::string& text) {
+  std::vector<std::string> images;
+  const std::string open = "<init_from>", close = "</init_from>";
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+    const std::size_t begin = at + open.size(), end = text.find(close, begin);
+    if (end == std::string::npos) break;
+    const std::string name = text.substr(begin, end - begin);
+    if (!formatOf(name, {"png", "jpg", "jpeg"}).empty()) images.push_back(name);
+  }
+  return images;
+}
+
+/// `relative` resolved against the folder of `uri` ("package://p/meshes/wam/a.dae" and
+/// "../images/x.jpg" give "package://p/meshes/images/x.jpg").
+std::string resolvedUri(const std::string& uri, const std::string& relative) {
+  const std::size_t scheme_end = uri.find("://");
+  const std::size_t start = scheme_end == std::string::npos ? 0 : scheme_end + 3;
+  const fs::path folder = fs::path(uri.substr(start)).parent_path();
+  return uri.substr(0, start) + (folder / relative).lexically_normal().string();
+}
+
+/// Adds the textures a DAE mesh (`uri`, read from `file`) names and that exist beside it, keyed
+/// by their URI as the mesh's relative path makes it ("package://p/meshes/images/a.jpg").
+void addTextures(const std::string& uri, const fs::path& file, const std::string& text,
+                 Json& meshes) {
+  for (const std::string& image : colladaImages(text)) {
+    const fs::path image_file = (file.parent_path() / image).lexically_normal();
+    if (!fs::is_regular_file(image_file)) continue;  // the page draws it blank, with a warning
+    meshes[resolvedUri(uri, image)] = {
+        {"format", formatOf(image_file, {"png", "jpg", "jpeg"})},
+        {"base64", base64(readBytes(image_file, "texture of " + uri))}};
+  }
 }
 
 /// JSON text that no HTML parser reads as markup inside a script element: every "<" (only ever
@@ -117,9 +154,11 @@ std::string base64(const std::string& bytes) {
 Json robotAssets(const robot::RobotModel& robot) {
   Json meshes = Json::object();
   for (const auto& [uri, file] : robot.visualMeshFiles()) {
-    const std::string format = meshFormat(file);
+    const std::string format = formatOf(file, {"stl", "dae", "obj"});
     if (format.empty()) continue;
-    meshes[uri] = {{"format", format}, {"base64", base64(readBytes(file, "mesh of " + uri))}};
+    const std::string bytes = readBytes(file, "mesh of " + uri);
+    if (format == "dae") addTextures(uri, file, bytes, meshes);
+    meshes[uri] = {{"format", format}, {"base64", base64(bytes)}};
   }
   return {{"name", robot.name()},
           {"urdf", readBytes(robot.urdfFile(), "URDF")},

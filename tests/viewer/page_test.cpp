@@ -64,7 +64,9 @@ TEST(PageTest, EmbedsTheVisualMeshesOfAThirdPartyRobot) {
                       "}\nmanipulators:\n  H1: {base: /wam_base, tip: /wam7}\n");
   const nlohmann::json assets = robotAssets(robot::RobotModel::load(setup));
   const auto& meshes = assets["meshes"];
-  EXPECT_EQ(meshes.size(), 8u);  // wam_base and wam1..wam7, visuals only
+  std::size_t dae = 0;
+  for (const auto& [key, mesh] : meshes.items()) dae += mesh["format"] == "dae" ? 1 : 0;
+  EXPECT_EQ(dae, 8u);  // wam_base and wam1..wam7, visuals only
   const std::string uri = "package://herb_description/meshes/wam/wam1.dae";
   ASSERT_TRUE(meshes.contains(uri));
   EXPECT_EQ(meshes[uri]["format"], "dae");
@@ -72,6 +74,10 @@ TEST(PageTest, EmbedsTheVisualMeshesOfAThirdPartyRobot) {
   EXPECT_EQ(meshes[uri]["base64"].get<std::string>().size(), 4 * ((bytes + 2) / 3));
   EXPECT_THAT(assets["urdf"].get<std::string>(), HasSubstr("<robot"));
   EXPECT_THAT(meshes.dump(), Not(HasSubstr("collision.STL")));
+  // the textures its DAE files name, at the URI their relative paths give
+  const std::string texture = "package://herb_description/meshes/images/shoulder_256x.jpg";
+  ASSERT_TRUE(meshes.contains(texture)) << meshes.size();
+  EXPECT_EQ(meshes[texture]["format"], "jpg");
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ const DIRECTION_LENGTH = 0.15; // m, the display length of a direction cone
 const CONE_HEIGHT = 0.3; // m, a position cone's height when params.z gives none
 const OPEN_BOX = 0.3; // m, where a box unbounded both ways along an axis is cut, about the frame origin
 const SLAB = 0.01; // m, the thickness drawn beyond a half-space's bound
+const OVERLAY_RADIUS = 0.3; // m: a bounded region up to this size is drawn over everything
 const OPEN_CYLINDER = 0.5; // m, where a cylinder's unbounded end is cut
 const WIDEST_CONE = 1.4; // rad; wider half angles are drawn as a spherical cap
 
@@ -68,6 +69,12 @@ function coneGeometry(halfAngle, height) {
   return cone.translate(0, -height / 2, 0).rotateX(-Math.PI / 2);
 }
 
+/** Whether a region's geometry fits in a ball of OVERLAY_RADIUS (a large one would veil the scene). */
+function small(geometry) {
+  geometry.computeBoundingSphere();
+  return geometry.boundingSphere.radius <= OVERLAY_RADIUS;
+}
+
 /** Whether every bound the region is drawn from is finite (null is unbounded). */
 function bounded({ params = {}, direction }) {
   const used = direction ? [params.half_angle] : Object.values(params);
@@ -100,10 +107,11 @@ function regionGeometry(region) {
 }
 
 /**
- * The translucent mesh and outline of one region, tagged with its index. A bounded region is an
- * `overlay`, drawn over everything (no depth test): it is often inside what it constrains (a
- * cone about a grasped block's axis, under the hand) and must still be seen. A region cut from
- * an unbounded one (a half-space above a table) stays in the scene's depth, or it would veil it.
+ * The translucent mesh and outline of one region, tagged with its index. A small bounded region
+ * is an `overlay`, drawn over everything (no depth test): it is often inside what it constrains
+ * (a cone about a grasped block's axis, under the hand) and must still be seen. A large one, or
+ * one cut from an unbounded region (a half-space above a table), stays in the scene's depth, or
+ * it would veil the scene.
  */
 function regionGroup(geometry, index, overlay) {
   const surface = new MeshPhongMaterial({
@@ -158,7 +166,7 @@ export function createRegions(scene, data) {
   data.regions.forEach((region, index) => {
     const geometry = regionGeometry(region);
     if (!geometry) return;
-    const group = regionGroup(geometry, index, bounded(region));
+    const group = regionGroup(geometry, index, bounded(region) && small(geometry));
     group.visible = false;
     scene.add(group);
     drawn.push({ region, group });
