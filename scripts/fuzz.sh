@@ -18,7 +18,8 @@ harnesses=("$@")
 
 if [[ ! -f $build/build.ninja ]]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DSTRATAGEM_FUZZ=ON -DSTRATAGEM_BUILD_BENCH=OFF -DSTRATAGEM_PYTHON=OFF >/dev/null || exit 2
+    -DSTRATAGEM_FUZZ=ON -DSTRATAGEM_BUILD_BENCH=OFF -DSTRATAGEM_PYTHON=OFF -DSTRATAGEM_VIEWER=OFF \
+    >/dev/null || exit 2
 fi
 targets=()
 for h in "${harnesses[@]}"; do targets+=("${h}_fuzzer"); done
