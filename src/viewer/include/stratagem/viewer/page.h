@@ -23,9 +23,9 @@ std::string graphSvg(const strategy::StrategyGraph& graph);
 
 /// The robot as a page draws it: {"name", "urdf": its URDF text, "meshes": {URI: {"format",
 /// "base64"}} of its visual meshes and the PNG or JPEG textures their DAE files name (keyed by
-/// the URI their relative path gives), "joint_names"}. InputError naming the file for a mesh or URDF
-/// that cannot be read; meshes of formats other than STL, DAE and OBJ are left out (the page draws
-/// none).
+/// the URI their relative path gives), "joint_names"}. InputError naming the file for a mesh or
+/// URDF that cannot be read; meshes of formats other than STL, DAE and OBJ are left out (the page
+/// draws none).
 nlohmann::json robotAssets(const robot::RobotModel& robot);
 
 /// The scene objects' shapes, shape origins and colours as a page draws them (without poses).
