@@ -1,11 +1,10 @@
 #include "stratagem/api/view.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "stratagem/api/data_directory.h"
 #include "stratagem/api/pipelines.h"
+#include "stratagem/core/file_input.h"
 #include "stratagem/core/file_output.h"
 #include "stratagem/validation/json_reading.h"
 #include "stratagem/viewer/page.h"
@@ -25,13 +24,9 @@ validation::ValidationOptions marginOptions(const viewer::ViewOptions& view) {
   return options;
 }
 
+/// The viewer's script bundle (a few MB at most).
 std::string readScript() {
-  const fs::path file = viewerScript();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string()}, "cannot read the viewer's script");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return readFileText(viewerScript(), "viewer's script", std::uintmax_t{64} << 20);
 }
 
 std::string titleOf(const ViewRequest& request, const Problem& problem, const std::string& kind) {
@@ -67,8 +62,8 @@ std::string executionPage(const Problem& problem, const viewer::ExecutionRecord&
 }
 
 std::string viewPage(const Problem& problem, const fs::path& motion, const ViewRequest& request) {
-  const validation::JsonFile in(motion.string());
-  const std::string text = in.read(motion, viewer::kMaxExecutionBytes);
+  const std::string text =
+      readFileText(motion, "trajectory or execution file", viewer::kMaxExecutionBytes);
   std::string format;
   try {
     const Json root = Json::parse(text);
@@ -86,7 +81,9 @@ std::string viewPage(const Problem& problem, const fs::path& motion, const ViewR
 
 std::string reportPage(const fs::path& bench_json, std::string title) {
   const validation::JsonFile in(bench_json.string());
-  const Json bench = in.parse(in.read(bench_json, viewer::kMaxExecutionBytes), "stratagem.bench/1");
+  const Json bench =
+      in.parse(readFileText(bench_json, "benchmark results", viewer::kMaxExecutionBytes),
+               "stratagem.bench/1");
   in.member(bench, "rows", "", Json::value_t::array);
   in.member(bench, "results", "", Json::value_t::array);
   if (title.empty()) title = "stratagem bench — " + bench_json.filename().string();

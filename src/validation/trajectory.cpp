@@ -4,11 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "stratagem/core/error.h"
+#include "stratagem/core/file_input.h"
 #include "stratagem/core/pose.h"
 
 namespace stratagem::validation {
@@ -30,19 +29,6 @@ std::vector<TrajectoryPoint> readPoints(const Json& root, int dof, const JsonFil
 }
 
 }  // namespace
-
-std::string JsonFile::read(const std::filesystem::path& file, std::uintmax_t max_bytes) const {
-  std::ifstream in(file);
-  if (!in) fail("cannot read the file", "");
-  std::error_code error;
-  if (const auto bytes = std::filesystem::file_size(file, error); !error && bytes > max_bytes)
-    fail("file too large: " + std::to_string(bytes) + " bytes, at most " +
-             std::to_string(max_bytes) + " are read",
-         "");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 Json JsonFile::parse(const std::string& text, const std::string& format) const {
   Json root;
@@ -182,7 +168,7 @@ Trajectory parseTrajectory(const std::string& text, const std::string& file,
 }
 
 Trajectory loadTrajectory(const std::filesystem::path& file, const robot::RobotModel& robot) {
-  return parseTrajectory(JsonFile(file.string()).read(file, kMaxTrajectoryBytes), file.string(),
+  return parseTrajectory(readFileText(file, "trajectory file", kMaxTrajectoryBytes), file.string(),
                          robot);
 }
 

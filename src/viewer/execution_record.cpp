@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "stratagem/core/file_input.h"
 #include "stratagem/core/pose.h"
 #include "stratagem/validation/json_reading.h"
 
@@ -102,7 +103,7 @@ ExecutionRecord parseExecution(const std::string& text, const std::string& file,
 }
 
 ExecutionRecord loadExecution(const std::filesystem::path& file, const robot::RobotModel& robot) {
-  return parseExecution(JsonFile(file.string()).read(file, kMaxExecutionBytes), file.string(),
+  return parseExecution(readFileText(file, "execution file", kMaxExecutionBytes), file.string(),
                         robot);
 }
 

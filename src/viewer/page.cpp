@@ -7,10 +7,10 @@
 #include <boost/archive/iterators/transform_width.hpp>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "stratagem/core/error.h"
+#include "stratagem/core/file_input.h"
 #include "stratagem/core/xml_text.h"
 #include "stratagem/strategy/dot_export.h"
 
@@ -20,13 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string readBytes(const fs::path& file, const std::string& what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string()}, "cannot read the " + what);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
+/// The largest mesh, texture or drawn graph a page embeds, bytes (64 MiB).
+constexpr std::uintmax_t kMaxAssetBytes = 64u << 20;
 
 /// The format a page can read of a file, by its extension, among `known` ("" when none).
 std::string formatOf(const fs::path& file, std::initializer_list<const char*> known) {
@@ -70,7 +65,7 @@ void addTextures(const std::string& uri, const fs::path& file, const std::string
     if (!fs::is_regular_file(image_file)) continue;  // the page draws it blank, with a warning
     meshes[resolvedUri(uri, image)] = {
         {"format", formatOf(image_file, {"png", "jpg", "jpeg"})},
-        {"base64", base64(readBytes(image_file, "texture of " + uri))}};
+        {"base64", base64(readFileText(image_file, "texture of " + uri, kMaxAssetBytes))}};
   }
 }
 
@@ -137,7 +132,7 @@ std::string graphSvg(const strategy::StrategyGraph& graph) {
     throw InputError({},
                      "Graphviz's `dot` failed to draw the strategy graph of '" + graph.name + "'");
   }
-  std::string text = readBytes(svg, "graph drawn by dot");
+  std::string text = readFileText(svg, "graph drawn by dot", kMaxAssetBytes);
   fs::remove(svg, ignored);
   const std::size_t start = text.find("<svg");
   return start == std::string::npos ? text : text.substr(start);
@@ -156,12 +151,12 @@ Json robotAssets(const robot::RobotModel& robot) {
   for (const auto& [uri, file] : robot.visualMeshFiles()) {
     const std::string format = formatOf(file, {"stl", "dae", "obj"});
     if (format.empty()) continue;
-    const std::string bytes = readBytes(file, "mesh of " + uri);
+    const std::string bytes = readFileText(file, "mesh of " + uri, kMaxAssetBytes);
     if (format == "dae") addTextures(uri, file, bytes, meshes);
     meshes[uri] = {{"format", format}, {"base64", base64(bytes)}};
   }
   return {{"name", robot.name()},
-          {"urdf", readBytes(robot.urdfFile(), "URDF")},
+          {"urdf", readFileText(robot.urdfFile(), "URDF", robot::kMaxUrdfBytes)},
           {"meshes", std::move(meshes)},
           {"joint_names", robot.jointNames()}};
 }

@@ -3,8 +3,6 @@
 /// InputError at the file, with the JSON path of the value as key ("points[3].q[2]").
 
 #include <Eigen/Geometry>
-#include <cstdint>
-#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -23,9 +21,6 @@ class JsonFile {
   /// Reads values of `file` (its name, for errors).
   explicit JsonFile(std::string file) : file_(std::move(file)) {}
 
-  /// The text of `file` (this one); InputError when it cannot be read or is larger than
-  /// `max_bytes`.
-  std::string read(const std::filesystem::path& file, std::uintmax_t max_bytes) const;
   /// Parses `text` as one JSON object whose `format` is `format`. InputError for malformed JSON
   /// (a number too large for a double included), another root, or another format.
   Json parse(const std::string& text, const std::string& format) const;
