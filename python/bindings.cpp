@@ -278,6 +278,12 @@ py::dict planStats(const planning::PlanStats& s) {
 }
 
 /// The trajectory to check: a plan's own, or a trajectory file read for the problem's robot.
+/// The robot given, else that of the problem a plan or execution was made for (when one is).
+RobotArg robotOr(const RobotArg& robot, const std::shared_ptr<const api::Problem>& made_for) {
+  if (robot || !made_for) return robot;
+  return Robot{std::make_shared<const robot::RobotModel>(made_for->robot)};
+}
+
 validation::Trajectory trajectoryArg(const std::variant<Plan, Path>& trajectory,
                                      const api::Problem& problem) {
   if (std::holds_alternative<Plan>(trajectory)) {
@@ -290,12 +296,9 @@ validation::Trajectory trajectoryArg(const std::variant<Plan, Path>& trajectory,
 
 Report check(const StrategyArg& strategy, const std::variant<Plan, Path>& trajectory,
              const RobotArg& robot, const SceneArg& scene, const std::vector<Path>& package_paths) {
-  RobotArg robot_arg = robot;
-  if (!robot_arg && std::holds_alternative<Plan>(trajectory)) {
-    robot_arg =
-        Robot{std::make_shared<const robot::RobotModel>(std::get<Plan>(trajectory).problem->robot)};
-  }
-  const auto problem = problemOf(strategy, robot_arg, scene, package_paths);
+  const auto* plan = std::get_if<Plan>(&trajectory);
+  const auto problem =
+      problemOf(strategy, robotOr(robot, plan ? plan->problem : nullptr), scene, package_paths);
   const validation::Trajectory checked = trajectoryArg(trajectory, *problem);
   validation::ValidationOptions options;
   options.record_margins = true;
@@ -307,13 +310,10 @@ Executed execute(const StrategyArg& strategy, const std::variant<Plan, Path>& tr
                  const RobotArg& robot, const SceneArg& scene, const SceneArg& world,
                  std::optional<std::uint64_t> perturb, std::uint64_t seed, bool replan,
                  double replan_budget, const std::vector<Path>& package_paths) {
-  RobotArg robot_arg = robot;
-  if (!robot_arg && std::holds_alternative<Plan>(trajectory)) {
-    robot_arg =
-        Robot{std::make_shared<const robot::RobotModel>(std::get<Plan>(trajectory).problem->robot)};
-  }
+  const auto* plan = std::get_if<Plan>(&trajectory);
   Executed result;
-  result.problem = problemOf(strategy, robot_arg, scene, package_paths);
+  result.problem =
+      problemOf(strategy, robotOr(robot, plan ? plan->problem : nullptr), scene, package_paths);
   const validation::Trajectory planned = trajectoryArg(trajectory, *result.problem);
   result.request.perturb_seed = perturb;
   result.request.options.sim.seed = seed;
@@ -348,18 +348,13 @@ std::string view(const StrategyArg& strategy, const std::variant<Plan, Executed,
   } catch (const UsageError& e) {
     throw py::value_error(e.what());
   }
-  RobotArg robot_arg = robot;
-  if (!robot_arg && !std::holds_alternative<Path>(motion)) {
-    const auto& problem = std::holds_alternative<Plan>(motion) ? std::get<Plan>(motion).problem
-                                                               : std::get<Executed>(motion).problem;
-    robot_arg = Robot{std::make_shared<const robot::RobotModel>(problem->robot)};
-  }
-  const auto problem = problemOf(strategy, robot_arg, scene, package_paths);
+  std::shared_ptr<const api::Problem> motion_problem;
+  if (const auto* plan = std::get_if<Plan>(&motion)) motion_problem = plan->problem;
+  if (const auto* executed = std::get_if<Executed>(&motion)) motion_problem = executed->problem;
+  const auto problem = problemOf(strategy, robotOr(robot, motion_problem), scene, package_paths);
   std::string html;
   if (const auto* executed = std::get_if<Executed>(&motion)) {
-    const std::string text =
-        api::executionText(executed->executed, *executed->problem, executed->request);
-    html = api::executionPage(*problem, viewer::parseExecution(text, "<execution>", problem->robot),
+    html = api::executionPage(*problem, executed->executed, *executed->problem, executed->request,
                               request);
   } else if (const auto* path = std::get_if<Path>(&motion)) {
     html = api::viewPage(*problem, *path, request);

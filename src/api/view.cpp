@@ -61,6 +61,14 @@ std::string executionPage(const Problem& problem, const viewer::ExecutionRecord&
   });
 }
 
+std::string executionPage(const Problem& problem, const ExecutedStrategy& executed,
+                          const Problem& ran_for, const ExecuteRequest& execute_request,
+                          const ViewRequest& request) {
+  const std::string text = executionText(executed, ran_for, execute_request);
+  return executionPage(problem, viewer::parseExecution(text, "<execution>", problem.robot),
+                       request);
+}
+
 std::string viewPage(const Problem& problem, const fs::path& motion, const ViewRequest& request) {
   const std::string text =
       readFileText(motion, "trajectory or execution file", viewer::kMaxExecutionBytes);

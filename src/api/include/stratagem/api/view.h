@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "stratagem/api/execute.h"
 #include "stratagem/api/problem.h"
 #include "stratagem/validation/trajectory.h"
 #include "stratagem/viewer/execution_record.h"
@@ -24,6 +25,12 @@ std::string planPage(const Problem& problem, const validation::Trajectory& traje
 
 /// The page of an execution of the problem, with the validator's margins on what was executed.
 std::string executionPage(const Problem& problem, const viewer::ExecutionRecord& record,
+                          const ViewRequest& request);
+
+/// The page of an execution run in this process (executeTrajectory, for `ran_for`), read back
+/// from the `stratagem.execution/1` text it is written as: the page shows what its file would.
+std::string executionPage(const Problem& problem, const ExecutedStrategy& executed,
+                          const Problem& ran_for, const ExecuteRequest& execute_request,
                           const ViewRequest& request);
 
 /// The page of a trajectory or execution file (told apart by its `format`). InputError at the
