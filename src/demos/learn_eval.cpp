@@ -185,7 +185,7 @@ void matchConstraints(const strategy::StrategyGraph& truth, const strategy::Stra
                                    : std::vector<const strategy::DomainConstraint*>{};
     for (const strategy::DomainConstraint& c : arc.constraints)
       row.matches.push_back(scoreConstraint(c, candidates, demo, {timeOf(arc.from), timeOf(arc.to)},
-                                            mapped, options, "arc " + arc.from + " -> " + arc.to));
+                                            mapped, options, strategy::nameOf(arc)));
   }
   for (std::size_t i = 0; i < truth.nodes.size(); ++i) {
     const strategy::Node& node = truth.nodes[i];
@@ -194,7 +194,7 @@ void matchConstraints(const strategy::StrategyGraph& truth, const strategy::Stra
                : std::vector<const strategy::DomainConstraint*>{};
     for (const strategy::DomainConstraint& c : node.constraints)
       row.matches.push_back(scoreConstraint(c, candidates, demo, {timeOf(node.id), timeOf(node.id)},
-                                            mapped, options, "node " + node.id));
+                                            mapped, options, strategy::nameOf(node)));
   }
   summarise(row);
 }

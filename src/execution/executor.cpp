@@ -481,10 +481,10 @@ class Run {
   /// The arcs and nodes with constraints, and their monitor entries.
   void watch() {
     for (const strategy::Arc& a : graph_.arcs) {
-      addWatched("arc " + a.from + " -> " + a.to, a.from, a.to, a.constraints);
+      addWatched(strategy::nameOf(a), a.from, a.to, a.constraints);
     }
     for (const strategy::Node& n : graph_.nodes)
-      addWatched("node " + n.id, n.id, n.id, n.constraints);
+      addWatched(strategy::nameOf(n), n.id, n.id, n.constraints);
   }
 
   void addWatched(const std::string& where, const std::string& from, const std::string& to,

@@ -158,8 +158,7 @@ void PlanningProblem::compileArcs() {
     arc.describe = mapping_.duration_sources[k].describe();
     for (const auto& c : source.constraints) {
       if (isSensorQuantity(c.quantity)) {
-        unchecked_.push_back("arc " + source.from + " -> " + source.to + ": " +
-                             strategy::toShortString(c));
+        unchecked_.push_back(strategy::nameOf(source) + ": " + strategy::toShortString(c));
         continue;
       }
       arc.constraints.push_back(resolveConstraint(robot_, scene_, c));

@@ -280,6 +280,10 @@ void checkStructure(const StrategyGraph& graph) {
   checkGraspOrder(graph, adjacency);
 }
 
+std::string nameOf(const Arc& arc) { return "arc " + arc.from + " -> " + arc.to; }
+
+std::string nameOf(const Node& node) { return "node " + node.id; }
+
 std::string toShortString(const DomainConstraint& constraint) {
   return constraint.object + " " + std::string(toString(constraint.quantity)) + " ∈ " +
          regionText(constraint.region);

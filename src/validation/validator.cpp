@@ -79,7 +79,7 @@ std::vector<int> heldIndices(const strategy::Arc& arc, const robot::RobotModel& 
     const std::vector<int>* indices = robot.findGroup(group);
     if (indices == nullptr)
       throw InputError(arc.where,
-                       "arc " + arc.from + " -> " + arc.to +
+                       strategy::nameOf(arc) +
                            " moves a group that is no manipulator or hand of robot '" +
                            robot.name() + "'",
                        "moving", group);
@@ -97,12 +97,12 @@ std::vector<Span> makeSpans(const strategy::StrategyGraph& strategy, const robot
   std::vector<Span> spans;
   for (const auto& node : strategy.nodes) {
     const double t = nodeTime(trajectory, node.id);
-    spans.push_back(makeSpan(t, t, "node " + node.id, node.constraints, robot, scene, skipped));
+    spans.push_back(
+        makeSpan(t, t, strategy::nameOf(node), node.constraints, robot, scene, skipped));
   }
   for (const auto& arc : strategy.arcs) {
-    Span span =
-        makeSpan(nodeTime(trajectory, arc.from), nodeTime(trajectory, arc.to),
-                 "arc " + arc.from + " -> " + arc.to, arc.constraints, robot, scene, skipped);
+    Span span = makeSpan(nodeTime(trajectory, arc.from), nodeTime(trajectory, arc.to),
+                         strategy::nameOf(arc), arc.constraints, robot, scene, skipped);
     span.held = heldIndices(arc, robot);
     if (!span.held.empty()) span.held_value = trajectory.at(span.from);
     spans.push_back(std::move(span));
@@ -219,19 +219,19 @@ std::optional<Violation> checkTimes(const strategy::StrategyGraph& strategy,
     const double t = nodeTime(trajectory, node.id);
     const double outside = distanceOutside(defined, t);
     if (outside > tolerance)
-      return Violation{ViolationKind::kNodeTime, t, "node " + node.id,
+      return Violation{ViolationKind::kNodeTime, t, nameOf(node),
                        "time outside the trajectory " + defined.toString(), outside};
     const double late = node.window ? distanceOutside(*node.window, t) : 0.0;
     if (late > tolerance)
-      return Violation{ViolationKind::kWindow, t, "node " + node.id,
-                       "window " + node.window->toString(), late};
+      return Violation{ViolationKind::kWindow, t, nameOf(node), "window " + node.window->toString(),
+                       late};
   }
   for (const auto& arc : strategy.arcs) {
     const double t_to = nodeTime(trajectory, arc.to);
     const double d = t_to - nodeTime(trajectory, arc.from);
     const double outside = distanceOutside(arc.duration, d);
     if (outside > tolerance)
-      return Violation{ViolationKind::kDuration, t_to, "arc " + arc.from + " -> " + arc.to,
+      return Violation{ViolationKind::kDuration, t_to, nameOf(arc),
                        "duration " + arc.duration.toString(), outside};
   }
   return std::nullopt;

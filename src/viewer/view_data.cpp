@@ -210,11 +210,10 @@ std::vector<DrawnRegion> drawnRegions(const strategy::StrategyGraph& graph,
                        margin == margins.end() ? nullptr : margin->second});
   };
   for (const strategy::Arc& arc : graph.arcs) {
-    for (const auto& c : arc.constraints)
-      add(c, "arc " + arc.from + " -> " + arc.to, arc.from, arc.to);
+    for (const auto& c : arc.constraints) add(c, strategy::nameOf(arc), arc.from, arc.to);
   }
   for (const strategy::Node& node : graph.nodes) {
-    for (const auto& c : node.constraints) add(c, "node " + node.id, node.id, node.id);
+    for (const auto& c : node.constraints) add(c, strategy::nameOf(node), node.id, node.id);
   }
   return regions;
 }

@@ -187,6 +187,11 @@ struct GraspContext {
 /// events in the order the graph fixes. Pre-condition: the graph passes checkStructure.
 void checkGraspEvents(const StrategyGraph& graph, const GraspContext& context);
 
+/// How messages, margins and monitors name an arc: "arc FROM -> TO".
+std::string nameOf(const Arc& arc);
+/// How messages, margins and monitors name a node: "node ID".
+std::string nameOf(const Node& node);
+
 /// A short one-line form of a constraint for figures and messages, e.g.
 /// "Bottle.opening position ∈ cyl@Cup.opening r[0,0.03] z[0.02,0.12]" or
 /// "Bottle axis_z ∈ cone@world [0°,30°]" (UTF-8).
