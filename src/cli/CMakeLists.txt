@@ -2,7 +2,7 @@
 # Every *.cpp of this folder: a command is one file (commands.h, CommandRegistration).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(stratagem ${cli_sources})
-target_link_libraries(stratagem PRIVATE stratagem::api stratagem::strategy stratagem::temporal stratagem::robot
+target_link_libraries(stratagem PRIVATE stratagem::api stratagem::viewer stratagem::strategy stratagem::temporal stratagem::robot
                                         stratagem::validation stratagem::planning
                                         stratagem::experiments stratagem::learning stratagem::demos
                                         CLI11::CLI11

@@ -1,8 +1,4 @@
 // `stratagem dot`: strategy graphs as Graphviz DOT, or rendered through Graphviz.
-#include <fmt/format.h>
-
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "commands.h"
@@ -11,6 +7,7 @@
 #include "stratagem/strategy/dot_export.h"
 #include "stratagem/strategy/hierarchy.h"
 #include "stratagem/strategy/strategy_io.h"
+#include "stratagem/viewer/page.h"
 
 namespace stratagem::cli {
 namespace {
@@ -25,24 +22,6 @@ std::string formatOf(const std::filesystem::path& output) {
                    output.string());
 }
 
-void render(const std::filesystem::path& output, const std::string& format,
-            const std::string& dot) {
-  if (std::system("command -v dot >/dev/null 2>&1") != 0) {
-    throw InputError({}, "Graphviz's `dot` is not installed; write a .dot file instead", "--output",
-                     output.string());
-  }
-  const std::filesystem::path temporary = temporaryPathBeside(output);
-  const std::string command = fmt::format("dot -T{} -o '{}'", format, temporary.string());
-  FILE* pipe = ::popen(command.c_str(), "w");
-  if (pipe == nullptr) throw InputError({}, "cannot start Graphviz", "--output", output.string());
-  std::fwrite(dot.data(), 1, dot.size(), pipe);
-  if (::pclose(pipe) != 0) {
-    std::filesystem::remove(temporary);
-    throw InputError({output.string()}, "Graphviz failed to render the graph");
-  }
-  moveIntoPlace(temporary, output);
-}
-
 }  // namespace
 
 int runDot(const DotOptions& options) {
@@ -55,7 +34,7 @@ int runDot(const DotOptions& options) {
   } else if (format == "dot") {
     writeFileAtomically(*options.output, dot);
   } else {
-    render(*options.output, format, dot);
+    viewer::renderGraph(dot, format, *options.output);
   }
   return kExitOk;
 }

@@ -5,12 +5,13 @@
 #include <atomic>
 #include <boost/archive/iterators/base64_from_binary.hpp>
 #include <boost/archive/iterators/transform_width.hpp>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <vector>
 
 #include "stratagem/core/error.h"
 #include "stratagem/core/file_input.h"
+#include "stratagem/core/file_output.h"
 #include "stratagem/core/xml_text.h"
 #include "stratagem/strategy/dot_export.h"
 
@@ -114,25 +115,29 @@ std::string pageHtml(const Json& data, const std::string& title, const std::stri
          "</script>\n<script>" + scriptForScript(script) + "</script></body></html>\n";
 }
 
+void renderGraph(const std::string& dot, const std::string& format, const fs::path& output) {
+  if (std::system("command -v dot >/dev/null 2>&1") != 0) {
+    throw InputError({}, "Graphviz's `dot` is not installed (scripts/install-deps.sh installs it)",
+                     "output", output.string());
+  }
+  const fs::path temporary = temporaryPathBeside(output);
+  const std::string command = "dot -T" + format + " -o '" + temporary.string() + "'";
+  FILE* pipe = ::popen(command.c_str(), "w");
+  if (pipe == nullptr) throw InputError({}, "cannot start Graphviz", "output", output.string());
+  std::fwrite(dot.data(), 1, dot.size(), pipe);
+  if (::pclose(pipe) != 0) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw InputError({output.string()}, "Graphviz failed to render the graph");
+  }
+  moveIntoPlace(temporary, output);
+}
+
 std::string graphSvg(const strategy::StrategyGraph& graph) {
-  if (std::system("command -v dot >/dev/null 2>&1") != 0)
-    throw InputError({}, "Graphviz's `dot` is not installed (scripts/install-deps.sh installs it)");
-  const fs::path dot = temporaryName(".dot"), svg = temporaryName(".svg");
-  {
-    std::ofstream out(dot);
-    out << strategy::toDot(graph);
-  }
-  const std::string command =
-      "dot -Tsvg '" + dot.string() + "' -o '" + svg.string() + "' 2>/dev/null";
-  const int status = std::system(command.c_str());
-  std::error_code ignored;
-  fs::remove(dot, ignored);
-  if (status != 0) {
-    fs::remove(svg, ignored);
-    throw InputError({},
-                     "Graphviz's `dot` failed to draw the strategy graph of '" + graph.name + "'");
-  }
+  const fs::path svg = temporaryName(".svg");
+  renderGraph(strategy::toDot(graph), "svg", svg);
   std::string text = readFileText(svg, "graph drawn by dot", kMaxAssetBytes);
+  std::error_code ignored;
   fs::remove(svg, ignored);
   const std::size_t start = text.find("<svg");
   return start == std::string::npos ? text : text.substr(start);

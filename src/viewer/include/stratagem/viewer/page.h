@@ -17,6 +17,12 @@ namespace stratagem::viewer {
 std::string pageHtml(const nlohmann::json& data, const std::string& title,
                      const std::string& script);
 
+/// Renders DOT text with Graphviz's `dot -T<format>` (svg, png, pdf, ...) into `output`,
+/// atomically (a temporary file beside it, renamed into place). InputError when `dot` is not
+/// installed or fails.
+void renderGraph(const std::string& dot, const std::string& format,
+                 const std::filesystem::path& output);
+
 /// The graph as Graphviz's `dot -Tsvg` draws strategy::toDot(graph). InputError when `dot` is
 /// not installed or fails.
 std::string graphSvg(const strategy::StrategyGraph& graph);
