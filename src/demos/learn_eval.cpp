@@ -14,6 +14,7 @@
 #include "stratagem/learning/alignment.h"
 #include "stratagem/learning/smoothing.h"
 #include "stratagem/planning/strategy_planner.h"
+#include "stratagem/strategy/strategy_io.h"
 #include "stratagem/validation/trajectory.h"
 #include "stratagem/validation/validator.h"
 
@@ -320,6 +321,7 @@ LearnEvalRow evaluateRow(const Context& context, const std::vector<Demonstration
       learning::learnStrategy(withheld, keyframes, context.options.learning);
   row.learning_s = secondsSince(began);
   row.learned = std::move(learned.strategy);
+  row.learned_yaml = strategy::strategyYaml(row.learned);
   row.nodes = static_cast<int>(row.learned.nodes.size());
   scoreKeyframes(truths, keyframes, context.options.keyframe_margin_s, row);
   row.node_map = nodeMap(row.learned.nodes.size(), mayShare(context.truth),

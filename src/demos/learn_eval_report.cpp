@@ -82,7 +82,8 @@ Json rowJson(const LearnEvalRow& row) {
                 {"satisfied_lower95", row.satisfied_lower95},
                 {"note", row.plan_note},
                 {"outcomes", row.plan_outcomes}}},
-              {"learning_s", row.learning_s}};
+              {"learning_s", row.learning_s},
+              {"learned_strategy", row.learned_yaml}};
 }
 
 LearnEvalRow rowOf(const Json& json) {
@@ -119,6 +120,8 @@ LearnEvalRow rowOf(const Json& json) {
   row.plan_note = planning.at("note").get<std::string>();
   row.plan_outcomes = planning.at("outcomes").get<std::vector<std::string>>();
   row.learning_s = number(json, "learning_s");
+  if (json.contains("learned_strategy"))  // optional: older files lack it
+    row.learned_yaml = json.at("learned_strategy").get<std::string>();
   return row;
 }
 

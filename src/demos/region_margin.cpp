@@ -68,6 +68,46 @@ const strategy::DomainConstraint* findCylinder(
   return nullptr;
 }
 
+/// Whether two constraints bound the same thing with a box: object, quantity, frame, offset.
+bool sameBox(const strategy::DomainConstraint& a, const strategy::DomainConstraint& b) {
+  return a.region.type == strategy::RegionType::kBox &&
+         b.region.type == strategy::RegionType::kBox && a.object == b.object &&
+         a.quantity == b.quantity && a.region.frame == b.region.frame &&
+         a.region.offset == b.region.offset && a.region.min.size() == b.region.min.size();
+}
+
+/// The same box as `c` in `node`'s constraints, or null.
+const strategy::DomainConstraint* findBox(const strategy::Node* node,
+                                          const strategy::DomainConstraint& c) {
+  if (!node) return nullptr;
+  for (const auto& e : node->constraints)
+    if (sameBox(c, e)) return &e;
+  return nullptr;
+}
+
+/// An arc's boxes narrowed like a node's, never past the same box of either end node (narrowed
+/// too), so that the arc still holds where its nodes are: an orientation box always (a person
+/// keeps a cup well within "5 degrees of level", not at 5 degrees the whole way), any other box
+/// when both end nodes bound the same box (a corridor between two places on the table; a box
+/// that only one end bounds may be a descent to that node's height, to be kept whole).
+void narrowArcBoxes(strategy::Arc& arc, const strategy::StrategyGraph& strategy, double fraction) {
+  const strategy::Node* from = strategy.findNode(arc.from);
+  const strategy::Node* to = strategy.findNode(arc.to);
+  for (auto& c : arc.constraints) {
+    if (c.region.type != strategy::RegionType::kBox) continue;
+    const strategy::DomainConstraint* ends[] = {findBox(from, c), findBox(to, c)};
+    if (!c.region.box_in_degrees && !(ends[0] && ends[1])) continue;
+    narrowNodeRegion(c.region, fraction);
+    for (const strategy::DomainConstraint* end : ends) {
+      if (!end) continue;
+      for (std::size_t i = 0; i < c.region.min.size(); ++i) {
+        c.region.min[i] = std::min(c.region.min[i], end->region.min[i]);
+        c.region.max[i] = std::max(c.region.max[i], end->region.max[i]);
+      }
+    }
+  }
+}
+
 /// Narrowed node cylinders known to hold where an arc leaves a node: the node's own, or, for a
 /// node with one arc into it, that arc's narrowed ones.
 using Arrivals = std::map<std::string, std::vector<strategy::DomainConstraint>>;
@@ -115,6 +155,7 @@ strategy::StrategyGraph withRegionMargin(strategy::StrategyGraph strategy, doubl
   for (auto& arc : strategy.arcs) {
     narrow(arc.constraints, fraction, false);
     narrowArcHeights(arc, strategy, fraction, arrivals);
+    narrowArcBoxes(arc, strategy, fraction);
     std::vector<Interval<double>> durations = arc.duration.intervals();
     for (Interval<double>& piece : durations) narrowInterval(piece.lo, piece.hi, fraction);
     arc.duration = TimeUnion::fromIntervals(std::move(durations));

@@ -41,6 +41,17 @@ void widen(Interval<double>& range, double below, double above, double floor, do
   range.hi = std::min(ceiling, range.hi + above);
 }
 
+/// An rpy value (radians) in degrees, each angle unwrapped to within 180 degrees of the box's
+/// centre, so that a box across +-180 degrees measures its values on its own side.
+Eigen::Vector3d anglesAbout(const strategy::Region& box, const Eigen::VectorXd& rpy) {
+  Eigen::Vector3d out;
+  for (int k = 0; k < 3; ++k) {
+    const double centre = 0.5 * (box.min[k] + box.max[k]);
+    out[k] = centre + std::remainder(radToDeg(rpy[k]) - centre, 360.0);
+  }
+  return out;
+}
+
 /// The least of `values` (not empty) that `share` of them do not exceed.
 double quantile(std::vector<double> values, double share) {
   const auto rank =
@@ -50,13 +61,22 @@ double quantile(std::vector<double> values, double share) {
   return *at;
 }
 
+/// An angle box grown past a whole turn: that angle free, [-180, 180]; the pitch within
+/// [-90, 90].
+void keepAnglesWhole(strategy::Region& box) {
+  for (std::size_t k = 0; k < box.min.size(); ++k)
+    if (box.max[k] - box.min[k] >= 360) box.min[k] = -180, box.max[k] = 180;
+  if (box.min.size() == 3)
+    box.min[1] = std::max(box.min[1], -90.0), box.max[1] = std::min(box.max[1], 90.0);
+}
+
 }  // namespace
 
 std::size_t growingBounds(const strategy::DomainConstraint& constraint) {
   const strategy::Region& r = constraint.region;
   switch (r.type) {
     case RegionType::kBox:
-      return r.box_in_degrees ? 0 : 2 * r.min.size();
+      return 2 * r.min.size();
     case RegionType::kSphere:
       return 2;
     case RegionType::kCylinder:
@@ -76,7 +96,8 @@ std::vector<double> boundCoordinates(const strategy::DomainConstraint& constrain
     throw UsageError("boundCoordinates: a value of the wrong size");
   std::vector<double> out;
   if (growingBounds(constraint) == 0) return out;
-  const Eigen::VectorXd x = inOffset(constraint, value);
+  const Eigen::VectorXd x =
+      r.box_in_degrees ? Eigen::VectorXd(anglesAbout(r, value)) : inOffset(constraint, value);
   switch (r.type) {
     case RegionType::kBox:
       for (Eigen::Index k = 0; k < x.size(); ++k) pushCoordinates(out, x[k]);
@@ -167,6 +188,7 @@ strategy::Region inflated(strategy::Region region, Quantity quantity,
         region.min[k] -= growth[2 * k];
         region.max[k] += growth[2 * k + 1];
       }
+      if (region.box_in_degrees) keepAnglesWhole(region);
       break;
     case RegionType::kSphere:
       widen(region.radius, growth[0], growth[1], 0.0, inf());

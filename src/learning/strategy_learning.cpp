@@ -57,6 +57,7 @@ struct Scored {
   double sweep_ratio = 0;
   double distance = 0;  ///< positions: the values' mean distance from the frame's origin, m
   double growth = 0;    ///< the largest bound's growth (units of the quantity, degrees for cones)
+  bool held_throughout = false;  ///< orientations: the body keeps it over the whole demonstrations
 };
 
 /// What every arc and node fit shares: the demonstrations, the candidates, the references.
@@ -67,6 +68,7 @@ struct Learner {
   std::vector<Candidate> candidates;
   double workspace_volume = 0;
   std::map<std::tuple<std::string, Quantity, std::string, RegionType>, double> references;
+  std::map<std::pair<std::string, std::string>, bool> held;  ///< isHeldThroughout per entity, frame
 };
 
 /// Whether the pose stays within the still thresholds of where it starts, over one
@@ -180,6 +182,7 @@ std::vector<RegionType> typesOf(Quantity quantity, const LearningOptions& option
   using enum RegionType;
   if (quantity == Quantity::kJoints) return {kBox};
   if (axisIndex(quantity)) return {kCone};
+  if (quantity == Quantity::kOrientation) return {kBox};
   if (quantity == Quantity::kPosition && !options.position_cones) return {kBox, kSphere, kCylinder};
   return {kBox, kSphere, kCylinder, kCone};
 }
@@ -212,8 +215,9 @@ std::vector<Candidate> allCandidates(const std::vector<Demonstration>& demos,
                                      const LearningOptions& options) {
   const Demonstration& demo = demos.front();
   std::vector<Candidate> out;
-  constexpr Quantity kPoseQuantities[] = {Quantity::kPosition, Quantity::kAxisZ, Quantity::kAxisX,
-                                          Quantity::kAxisY, Quantity::kVelocity};
+  constexpr Quantity kPoseQuantities[] = {Quantity::kPosition,    Quantity::kAxisZ,
+                                          Quantity::kAxisX,       Quantity::kAxisY,
+                                          Quantity::kOrientation, Quantity::kVelocity};
   for (const std::string& frame : referenceFrames(demo, options)) {
     const std::string frame_body = rigidBodyOf(demo, frame);
     for (const std::string& entity : poseEntities(demo)) {
@@ -264,16 +268,25 @@ std::vector<Eigen::VectorXd> rangeValues(const std::vector<Demonstration>& demos
   return values;
 }
 
-/// The fit's options: node or arc padding; no inner bounds on positions (few demonstrations in
-/// a few places would make a ring of them), inner bounds on directions (a tilt is a ring), at
-/// nodes only about the frame's z axis.
-RegionFitOptions fitOptions(const LearningOptions& options, Quantity quantity, bool node) {
+/// The fit's options: node or arc padding (at nodes at least min_node_size when one
+/// demonstration gives one point: several spread, and their growth sizes the region); at nodes
+/// the frame's own axes but for axis cones; no inner
+/// bounds on positions (few demonstrations in a few places would make a ring of them), inner
+/// bounds on directions (a tilt is a ring), at nodes only about the frame's z axis.
+RegionFitOptions fitOptions(const Learner& learner, Quantity quantity, bool node) {
+  const LearningOptions& options = learner.options;
+  const bool one_point = node && learner.demos.size() < 2;
   RegionFitOptions fit;
   if (quantity == Quantity::kPosition) fit.min_inner_fraction = 1.0;
   fit.inner_off_axis = !node;  // one direction per demonstration: three lie on a circle
-  fit.padding = node ? std::max(options.padding, options.min_node_size) : options.padding;
-  fit.angle_padding_deg = node ? std::max(options.angle_padding_deg, options.min_node_angle_deg)
-                               : options.angle_padding_deg;
+  fit.padding = one_point ? std::max(options.padding, options.min_node_size) : options.padding;
+  fit.angle_padding_deg = one_point
+                              ? std::max(options.angle_padding_deg, options.min_node_angle_deg)
+                              : options.angle_padding_deg;
+  // A node has one value per demonstration: a box or cylinder turned to fit a handful of points
+  // finds a sliver (five points nearly in a plane), so it keeps its frame's own axes. A cap
+  // about a few directions is round, and keeps its fitted axis (a tilted bottle's).
+  if (node && !axisIndex(quantity)) fit.axis_aligned_slack = infinityOf<double>();
   fit.seed = options.seed;
   return fit;
 }
@@ -287,7 +300,7 @@ double referenceVolume(Learner& learner, const Candidate& c) {
   const auto values = wholeValues(learner.demos, c, learner.options);
   const double volume =
       fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
-                fitOptions(learner.options, c.object.quantity, false), learner.termination)
+                fitOptions(learner, c.object.quantity, false), learner.termination)
           .volume;
   learner.references.emplace(key, volume);
   return volume;
@@ -297,10 +310,26 @@ bool isDirectionCone(const Candidate& c) {
   return c.type == RegionType::kCone && c.object.quantity != Quantity::kPosition;
 }
 
+/// Whether the candidate constrains a rotation: a direction cone or an orientation box.
+bool isRotational(const Candidate& c) {
+  return isDirectionCone(c) || c.object.quantity == Quantity::kOrientation;
+}
+
+/// The volume of every orientation, rad^3: roll and yaw over 2 pi, pitch over pi.
+constexpr double kOrientationVolume = 4 * kPi * kPi * kPi;
+
+/// V / W of an orientation box taken per two of its three dimensions, as a direction cone's
+/// (V / W)^(2/3), so that a box and a cone of one body compare alike; other ratios as they are.
+double comparableRatio(const Candidate& c, double workspace_ratio) {
+  return c.object.quantity == Quantity::kOrientation ? std::pow(workspace_ratio, 2.0 / 3.0)
+                                                     : workspace_ratio;
+}
+
 /// W of the file comment.
 double workspaceVolume(Learner& learner, const Candidate& c) {
   if (c.object.quantity == Quantity::kPosition) return learner.workspace_volume;
   if (isDirectionCone(c)) return 4 * kPi;
+  if (c.object.quantity == Quantity::kOrientation) return kOrientationVolume;
   Candidate box = c;
   box.type = RegionType::kBox;
   return referenceVolume(learner, box);
@@ -326,6 +355,29 @@ double meanNorm(const std::vector<Eigen::VectorXd>& values) {
   return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
 }
 
+/// Whether the candidate's body keeps its orientation over the whole demonstrations within
+/// what a direction held throughout may take (every rpy angle over at most twice the half-angle
+/// of a cone with V / W = max_invariant_ratio: 23 degrees at 0.01): then its orientation box
+/// says what its axis cones say, without their round overreach past the corners of what was
+/// shown. A body that turns is left to its axes (a box about a tilted bottle's rpy would forbid
+/// the same tilt towards another cup). Fitted once per candidate.
+bool isHeldThroughout(Learner& learner, const Candidate& c) {
+  const auto key = std::make_pair(c.object.object, c.frame);
+  if (const auto found = learner.held.find(key); found != learner.held.end()) return found->second;
+  const auto values = wholeValues(learner.demos, c, learner.options);
+  const strategy::Region whole =
+      fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
+                fitOptions(learner, c.object.quantity, false), learner.termination)
+          .region;
+  const double widest_deg =
+      2 * radToDeg(std::acos(1 - 2 * std::min(learner.options.max_invariant_ratio, 1.0)));
+  bool held = true;
+  for (std::size_t k = 0; k < whole.min.size(); ++k)
+    held = held && whole.max[k] - whole.min[k] <= widest_deg;
+  learner.held.emplace(key, held);
+  return held;
+}
+
 /// V / W and V / V_all of `s`'s region.
 void scoreRatios(Learner& learner, Scored& s) {
   const double reference = referenceVolume(learner, *s.candidate);
@@ -336,11 +388,11 @@ void scoreRatios(Learner& learner, Scored& s) {
 /// The candidate fitted to `values`, with its ratios.
 Scored fitted(Learner& learner, const Candidate& c, const std::vector<Eigen::VectorXd>& values,
               bool node) {
-  Scored s{&c,
-           fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
-                     fitOptions(learner.options, c.object.quantity, node), learner.termination)};
+  Scored s{&c, fitRegion(c.type, c.object.quantity, std::span<const Eigen::VectorXd>(values),
+                         fitOptions(learner, c.object.quantity, node), learner.termination)};
   scoreRatios(learner, s);
   if (c.object.quantity == Quantity::kPosition) s.distance = meanNorm(values);
+  if (c.object.quantity == Quantity::kOrientation) s.held_throughout = isHeldThroughout(learner, c);
   return s;
 }
 
@@ -348,6 +400,7 @@ Scored fitted(Learner& learner, const Candidate& c, const std::vector<Eigen::Vec
 bool isInformative(const Learner& learner, const Scored& s) {
   const LearningOptions& o = learner.options;
   if (!std::isfinite(s.fit.volume) || s.workspace_ratio > o.max_workspace_ratio) return false;
+  if (s.candidate->object.quantity == Quantity::kOrientation) return s.held_throughout;
   const bool invariant =
       isDirectionCone(*s.candidate) && s.workspace_ratio <= o.max_invariant_ratio;
   return s.sweep_ratio <= o.max_sweep_ratio || invariant;
@@ -375,6 +428,12 @@ bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) 
     return true;  // the same relative position seen from the other body
   }
   if (a.body != b.body) return false;
+  const auto rotation = [](const Candidate& c) {
+    return c.object.quantity == Quantity::kOrientation || axisIndex(c.object.quantity);
+  };
+  const bool orientation =
+      a.object.quantity == Quantity::kOrientation || b.object.quantity == Quantity::kOrientation;
+  if (orientation) return rotation(a) && rotation(b);  // a box fixes every axis
   if (axisIndex(a.object.quantity) && axisIndex(b.object.quantity)) {
     return std::abs(axisDirection(demo, a).dot(axisDirection(demo, b))) > kSameDirectionCos;
   }
@@ -405,15 +464,15 @@ double rank(const Scored& s) {
                                    : kind == FrameKind::kObstacle ? -std::log(2.0)
                                                                   : 0.0;
   const double preference =
-      isDirectionCone(*s.candidate) ? (world ? std::log(1.1) : 0.0) : object_preference;
+      isRotational(*s.candidate) ? (world ? std::log(1.1) : 0.0) : object_preference;
   const double upright = s.candidate->object.quantity == Quantity::kAxisZ ? std::log(1.1) : 0.0;
   const bool position = s.candidate->object.quantity == Quantity::kPosition;
   const bool feature_position =
       position && s.candidate->object.object.find('.') != std::string::npos;
   const bool round = position && (s.candidate->type == RegionType::kCylinder ||
                                   s.candidate->type == RegionType::kSphere);
-  return std::log(std::max(s.workspace_ratio, 1e-300)) - preference - upright -
-         (feature_position ? std::log(2.0) : 0.0) - (round ? std::log(1.1) : 0.0);
+  return std::log(std::max(comparableRatio(*s.candidate, s.workspace_ratio), 1e-300)) - preference -
+         upright - (feature_position ? std::log(1.1) : 0.0) - (round ? std::log(1.1) : 0.0);
 }
 
 /// The world direction of a cone's axis at the first sample.
@@ -478,6 +537,7 @@ strategy::DomainConstraint constraintOf(const Scored& s) {
 /// Whether a node's region is a change the arc into it makes (the file comment): small enough
 /// and holding none of the previous node's values.
 bool isChange(const Learner& learner, const Scored& s, const SampleRanges& previous) {
+  if (s.candidate->object.quantity == Quantity::kOrientation) return false;  // its axes say it
   if (!std::isfinite(s.fit.volume) || s.workspace_ratio > learner.options.max_change_ratio)
     return false;
   const std::vector<char> holds =
@@ -490,13 +550,64 @@ struct Span {
   SampleRanges ranges;                   ///< per demonstration
   std::optional<SampleRanges> previous;  ///< a node's: the previous node's samples
   bool from_start = false;               ///< an arc from the start node
+  bool end = false;                      ///< the end node
 };
 
-/// Whether an arc from the start node takes the candidate: directions only. The start is
-/// wherever the robot stands; a region that the path from one start passes through (a position
-/// or velocity tube) need not hold another start, where it would forbid every plan.
+/// The size of what a hand TCP or a shapeless object is, m: a hand's.
+constexpr double kHandSize_m = 0.1;
+
+/// The largest extent of the entity's object (its shape's), or kHandSize_m.
+double objectSize(const Demonstration& demo, const std::string& entity) {
+  const robot::SceneObject* object = demo.scene.findObject(entity.substr(0, entity.find('.')));
+  if (!object) return kHandSize_m;
+  const robot::CollisionShape& shape = object->shape;
+  switch (shape.kind) {
+    case robot::CollisionShape::Kind::kBox:
+      return shape.size.maxCoeff();
+    case robot::CollisionShape::Kind::kSphere:
+      return 2 * shape.size.x();
+    case robot::CollisionShape::Kind::kCylinder:
+      return std::max(2 * shape.size.x(), shape.size.y());
+    case robot::CollisionShape::Kind::kMesh:
+      return kHandSize_m;
+  }
+  return kHandSize_m;
+}
+
+/// The largest extent of a position region, m (infinite for a cone).
+double largestExtent(const strategy::Region& r) {
+  switch (r.type) {
+    case RegionType::kBox: {
+      double widest = 0;
+      for (std::size_t k = 0; k < r.min.size(); ++k) widest = std::max(widest, r.max[k] - r.min[k]);
+      return widest;
+    }
+    case RegionType::kSphere:
+      return 2 * r.radius.hi;
+    case RegionType::kCylinder:
+      return std::max(2 * r.radius.hi, r.z.hi - r.z.lo);
+    case RegionType::kCone:
+      return infinityOf<double>();
+  }
+  return infinityOf<double>();
+}
+
+/// Whether a position at the end node is a place the demonstrations agree on: within the
+/// object's own size. A demonstration's end is where the person stopped; it is a goal (the cup
+/// slid to its target) only when they all stopped there, not when a bottle brought back was
+/// left anywhere along half a metre.
+bool isAPlace(const Learner& learner, const Scored& s) {
+  return s.candidate->object.quantity != Quantity::kPosition ||
+         largestExtent(s.fit.region) <=
+             objectSize(learner.demos.front(), s.candidate->object.object);
+}
+
+/// Whether an arc from the start node takes the candidate: rotations only (directions and
+/// orientation boxes). The start is wherever the robot stands; a region that the path from one
+/// start passes through (a position or velocity tube) need not hold another start, where it would
+/// forbid every plan.
 bool fitsFromStart(const Candidate& c) {
-  return isDirectionCone(c) && c.object.quantity != Quantity::kVelocity;
+  return isRotational(c) && c.object.quantity != Quantity::kVelocity;
 }
 
 /// The values of `c` on demonstration d's range.
@@ -514,7 +625,7 @@ std::vector<double> spreadGrowth(const Learner& learner, const Scored& s, const 
   const strategy::DomainConstraint constraint = constraintOf(s);
   if (learner.demos.size() < 2)
     return std::vector<double>(growingBounds(constraint),
-                               isDirectionCone(*s.candidate) ? o.prior_growth_deg : o.prior_growth);
+                               isRotational(*s.candidate) ? o.prior_growth_deg : o.prior_growth);
   std::vector<std::vector<Eigen::VectorXd>> values;
   for (std::size_t d = 0; d < learner.demos.size(); ++d)
     values.push_back(thinned(demoValues(learner, *s.candidate, span.ranges, d)));
@@ -551,6 +662,8 @@ std::string refusal(const Learner& learner, const Scored& s) {
   if (s.workspace_ratio > o.max_workspace_ratio)
     return fmt::format("not informative: V/W {:.3g} > {:.3g}", s.workspace_ratio,
                        o.max_workspace_ratio);
+  if (s.candidate->object.quantity == Quantity::kOrientation && !s.held_throughout)
+    return "not held throughout: the body turns over the demonstrations";
   if (!isInformative(learner, s))
     return fmt::format("not informative: V/V_all {:.3g} > {:.3g}", s.sweep_ratio,
                        o.max_sweep_ratio);
@@ -590,8 +703,8 @@ std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner, const
     ++report.candidates;
     Scored s = fitted(learner, c,
                       thinned(rangeValues(learner.demos, c, span.ranges, learner.options)), node);
-    if (isInformative(learner, s) || (node && isChange(learner, s, *span.previous)))
-      scored.push_back(s);
+    const bool kept = isInformative(learner, s) || (node && isChange(learner, s, *span.previous));
+    if (kept && (!span.end || isAPlace(learner, s))) scored.push_back(s);
     fitted_all.push_back(std::move(s));
   }
   const int limit = node ? learner.options.max_per_node : learner.options.max_per_arc;
@@ -740,13 +853,30 @@ std::optional<std::vector<std::string>> movingGroups(const std::vector<Demonstra
   return moving;
 }
 
-/// The groups an arc holds still: every group of the demonstrations not in its `moving`.
-std::vector<std::string> heldStill(const Demonstration& demo, const strategy::Arc& arc) {
+/// The free scene objects with pose channels of their own (a block that stands until it is
+/// grasped and lifted): what the robot moves only once it holds them.
+std::vector<std::string> freeObjects(const Demonstration& demo, const LearningOptions& options) {
+  std::vector<std::string> objects;
+  for (const robot::SceneObject& object : demo.scene.objects)
+    if (demo.poses.contains(object.name) && !object.held_by &&
+        !isFixedObject(demo, object.name, options))
+      objects.push_back(object.name);
+  return objects;
+}
+
+/// What a segment holds still: every group of the demonstrations not in the arc's `moving`, and
+/// every free object that does not move on it in most demonstrations (a block standing while
+/// the hand comes down to it: the robot cannot act on it, and where it stands is the scene's).
+std::vector<std::string> heldStill(const std::vector<Demonstration>& demos,
+                                   const strategy::Arc& arc, const SampleRanges& ranges,
+                                   const LearningOptions& options) {
   std::vector<std::string> still;
-  if (!arc.moving) return still;
-  for (const std::string& group : groupsOf(demo))
-    if (std::find(arc.moving->begin(), arc.moving->end(), group) == arc.moving->end())
-      still.push_back(group);
+  if (arc.moving)
+    for (const std::string& group : groupsOf(demos.front()))
+      if (std::find(arc.moving->begin(), arc.moving->end(), group) == arc.moving->end())
+        still.push_back(group);
+  for (const std::string& object : freeObjects(demos.front(), options))
+    if (!movesInMost(demos, object, ranges, options)) still.push_back(object);
   return still;
 }
 
@@ -842,20 +972,24 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
   for (std::size_t k = 0; k < count; ++k) {
     strategy::Node node;
     node.id = ids[k];
-    if (k > 0 && k + 1 < count) {
+    if (k > 0) {
       // What the arc into the node held still is where the previous node left it.
       ArcReport& report = learned.report.nodes.emplace_back(ArcReport{ids[k], ids[k], 0, 0, {}});
-      const Span span{nodeRanges(demos, keyframes, k), nodeRanges(demos, keyframes, k - 1)};
-      node.constraints =
-          learnConstraints(learner, span, heldStill(demos.front(), arcs[k - 1]), report);
+      const Span span{nodeRanges(demos, keyframes, k), nodeRanges(demos, keyframes, k - 1), false,
+                      k + 1 == count};
+      node.constraints = learnConstraints(
+          learner, span,
+          heldStill(smoothed, arcs[k - 1], segmentRanges(demos, keyframes, k - 1), options),
+          report);
     }
     graph.nodes.push_back(std::move(node));
   }
   for (std::size_t k = 0; k + 1 < count; ++k) {
     strategy::Arc& arc = arcs[k];
     ArcReport& report = learned.report.arcs.emplace_back(ArcReport{arc.from, arc.to, 0, 0, {}});
-    arc.constraints = learnConstraints(learner, {segmentRanges(demos, keyframes, k), {}, k == 0},
-                                       heldStill(demos.front(), arc), report);
+    arc.constraints = learnConstraints(
+        learner, {segmentRanges(demos, keyframes, k), {}, k == 0},
+        heldStill(smoothed, arc, segmentRanges(demos, keyframes, k), options), report);
     graph.arcs.push_back(std::move(arc));
   }
   strategy::checkStructure(graph);

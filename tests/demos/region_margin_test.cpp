@@ -125,6 +125,53 @@ TEST(RegionMarginTest, NarrowsAnArcsCylinderHeightWhereItStartsInsideTheSameCyli
   EXPECT_EQ(withRegionMargin(other_frame, 0.1).arcs[1].constraints[0].region.z, cylinder.z);
 }
 
+TEST(RegionMarginTest, NarrowsAnArcsOrientationBoxAndABoxBetweenTwoNodesOfTheSameBox) {
+  // start -> down -> end: the Cup level within 5 degrees on both arcs; the arc down -> end a
+  // corridor z in [0.07, 0.09] between the nodes' boxes of the same height, the arc into down
+  // a descent (down's box alone): kept.
+  strategy::Region level;
+  level.box_in_degrees = true;
+  level.min = {-5, -5, 85};
+  level.max = {5, 5, 95};
+  strategy::Region corridor;
+  corridor.min = {-0.25, -0.5, 0.07};
+  corridor.max = {0.25, 0.5, 0.09};
+  strategy::Region place = corridor;
+  place.min = {0.0, 0.0, 0.07};
+  place.max = {0.1, 0.1, 0.09};
+  strategy::StrategyGraph graph;
+  for (const char* id : {"start", "down", "end"}) {
+    strategy::Node node;
+    node.id = id;
+    graph.nodes.push_back(node);
+  }
+  strategy::DomainConstraint orientation = constraintWith(level);
+  orientation.quantity = Quantity::kOrientation;
+  graph.nodes[1].constraints = {constraintWith(place)};
+  graph.nodes[2].constraints = {constraintWith(place)};
+  for (std::size_t k = 0; k + 1 < graph.nodes.size(); ++k) {
+    strategy::Arc arc;
+    arc.from = graph.nodes[k].id;
+    arc.to = graph.nodes[k + 1].id;
+    arc.constraints = {orientation, constraintWith(corridor)};
+    graph.arcs.push_back(arc);
+  }
+  const strategy::StrategyGraph narrowed = withRegionMargin(graph, 0.1);
+  const strategy::Region& turned = narrowed.arcs[0].constraints[0].region;
+  EXPECT_DOUBLE_EQ(turned.min[0], -4);
+  EXPECT_DOUBLE_EQ(turned.max[1], 4);
+  EXPECT_DOUBLE_EQ(turned.min[2], 86);
+  EXPECT_EQ(narrowed.arcs[0].constraints[1].region, corridor);  // the descent: whole
+  const strategy::Region& way = narrowed.arcs[1].constraints[1].region;
+  EXPECT_DOUBLE_EQ(way.min[0], -0.2);
+  EXPECT_DOUBLE_EQ(way.max[1], 0.4);
+  EXPECT_DOUBLE_EQ(way.min[2], 0.072);  // the nodes' narrowed height, no less
+  EXPECT_DOUBLE_EQ(way.max[2], 0.088);
+  strategy::StrategyGraph wide_place = graph;  // a node's box reaching past the narrowed arc
+  wide_place.nodes[2].constraints[0].region.max[0] = 0.25;
+  EXPECT_DOUBLE_EQ(withRegionMargin(wide_place, 0.1).arcs[1].constraints[1].region.max[0], 0.225);
+}
+
 TEST(RegionMarginTest, ZeroKeepsTheStrategyAndAFractionOfHalfOrMoreIsRefused) {
   const strategy::StrategyGraph graph = twoNodes();
   const strategy::StrategyGraph same = withRegionMargin(graph, 0);

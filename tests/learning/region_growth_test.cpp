@@ -51,11 +51,32 @@ TEST(RegionGrowthTest, MovesEachBoundByItsOwnGrowth) {
   EXPECT_DOUBLE_EQ(opened.half_angle_deg.hi, 180.0);
   EXPECT_THROW(inflated(cone, Quantity::kAxisZ, {-1, 0}), UsageError);
   EXPECT_THROW(inflated(cone, Quantity::kAxisZ, {1}), UsageError);
-  // A solid cone on positions and an angle box have no growing bound.
+  // A solid cone on positions has no growing bound.
   EXPECT_EQ(growingBounds(constraint(Quantity::kPosition, cone)), 0u);
-  strategy::Region angles = box({-2, -2, -2}, {2, 2, 2});
+}
+
+TEST(RegionGrowthTest, GrowsAnAngleBoxInDegreesAcrossTheHalfTurn) {
+  // A heading box [170, 190] degrees written as [170, 190]: a yaw of -175 degrees lies 5
+  // degrees past 180, inside; one of -165 lies 5 degrees past its max. Grown by 200 degrees of
+  // roll, the roll is free; the pitch stays within [-90, 90].
+  strategy::Region angles = box({-2, -2, 170}, {2, 2, 190});
   angles.box_in_degrees = true;
-  EXPECT_EQ(growingBounds(constraint(Quantity::kOrientation, angles)), 0u);
+  const auto c = constraint(Quantity::kOrientation, angles);
+  ASSERT_EQ(growingBounds(c), 6u);
+  const std::vector<double> at =
+      boundCoordinates(c, Eigen::Vector3d(degToRad(1), degToRad(-3), degToRad(-165)));
+  ASSERT_EQ(at.size(), 6u);
+  EXPECT_NEAR(at[1], 1, 1e-9);    // roll 1 degree
+  EXPECT_NEAR(at[2], 3, 1e-9);    // pitch -3: past its min of -2
+  EXPECT_NEAR(at[5], 195, 1e-9);  // yaw -165 on the box's side: 195, past 190
+  const strategy::Region grown =
+      inflated(angles, Quantity::kOrientation, {200, 200, 100, 100, 1, 1});
+  EXPECT_EQ(grown.min[0], -180);
+  EXPECT_EQ(grown.max[0], 180);
+  EXPECT_EQ(grown.min[1], -90);
+  EXPECT_EQ(grown.max[1], 90);
+  EXPECT_DOUBLE_EQ(grown.min[2], 169);
+  EXPECT_DOUBLE_EQ(grown.max[2], 191);
 }
 
 TEST(RegionGrowthTest, PlacesValuesAgainstEachBound) {

@@ -108,12 +108,15 @@ TEST(StrategyLearningTest, LearnsThePourInConstraintsFromThreeDemonstrations) {
   EXPECT_EQ(graph.nodes[1].id, "n1");
   EXPECT_EQ(graph.nodes.back().id, "end");
   ASSERT_EQ(graph.arcs.size(), 5u);
-  // 1. the cup is placed upright; only H2 moves.
-  const auto* cup_up = find(graph.arcs[0].constraints, "Cup", Quantity::kAxisZ);
+  // 1. the cup is placed upright, here at one heading throughout (an orientation box); only H2
+  // moves.
+  const auto* cup_up = find(graph.arcs[0].constraints, "Cup", Quantity::kOrientation);
   ASSERT_NE(cup_up, nullptr);
   EXPECT_EQ(cup_up->region.frame, "world");
-  EXPECT_EQ(cup_up->region.type, RegionType::kCone);
-  EXPECT_LT(cup_up->region.half_angle_deg.hi, 10.0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(cup_up->region.max[k] - cup_up->region.min[k], 10.0) << k;
+    EXPECT_TRUE(cup_up->region.min[k] <= 0 && cup_up->region.max[k] >= 0) << k;
+  }
   EXPECT_EQ(graph.arcs[0].moving, std::vector<std::string>{"H2"});
   // 2. the bottle upright while it is brought above the cup.
   const auto* bottle_up = find(graph.arcs[1].constraints, "Bottle", Quantity::kAxisZ);
@@ -282,6 +285,141 @@ TEST(StrategyLearningTest, AStillObjectGivesATightConstraintAndAFreeOneNone) {
       EXPECT_NE(c.object.substr(0, 4), "Ball") << strategy::toShortString(c);
     }
   }
+}
+
+TEST(StrategyLearningTest, AnOrientationHeldThroughoutIsABoxAndATurningBodyKeepsItsAxes) {
+  // H2 slides a Tray over two segments, kept level within 4 degrees (roll and pitch wander
+  // otherwise in each demonstration) at a heading of 90 +- 2 degrees; H1 turns a Bottle by 90
+  // degrees about x on the first segment and holds it on the second.
+  std::vector<Demonstration> demos;
+  std::vector<std::vector<double>> keyframes;
+  for (int d = 0; d < 4; ++d) {
+    Demonstration demo;
+    demo.name = "level_" + std::to_string(d);
+    demo.scene.objects = {sceneObject("Tray", 0.02, "H2"), sceneObject("Bottle", 0.25, "H1")};
+    const double phase = 1.3 * d;
+    for (int i = 0; i <= 300; ++i) {
+      const double t = i * kDt;
+      demo.times.push_back(t);
+      const double u = minimumJerk(std::clamp(t / 3.0, 0.0, 1.0));
+      const double roll = degToRad(4) * std::sin(2.1 * t + phase);
+      const double pitch = degToRad(4) * std::cos(1.7 * t + 2 * phase);
+      const double yaw = degToRad(90 + 2 * std::sin(0.9 * t + phase));
+      const Eigen::Quaterniond level(rotationFromRpy(Eigen::Vector3d(roll, pitch, yaw)));
+      const Eigen::Vector3d tray(0.5 + 0.05 * d + 0.3 * std::min(t, 6.0) / 6.0, -0.2, 0.8);
+      demo.poses["H2"].push_back({tray, level});
+      const Eigen::Quaterniond turn(Eigen::AngleAxisd(u * kPi / 2, Eigen::Vector3d::UnitX()));
+      demo.poses["H1"].push_back({Eigen::Vector3d(0.3, 0.3 + 0.02 * d, 1.0), turn});
+    }
+    keyframes.push_back({0.0, 3.0, demo.times.back()});
+    demos.push_back(std::move(demo));
+  }
+  const LearnedStrategy learned = learnStrategy(demos, keyframes);
+  for (const auto& arc : learned.strategy.arcs) {
+    const auto* level = find(arc.constraints, "Tray", Quantity::kOrientation);
+    ASSERT_NE(level, nullptr) << strategy::strategyYaml(learned.strategy);
+    EXPECT_EQ(level->region.frame, "world");
+    for (int k = 0; k < 2; ++k) {  // level: roll and pitch within what was shown, and a little
+      EXPECT_LE(level->region.min[k], -3.9);
+      EXPECT_GE(level->region.min[k], -6.0);
+      EXPECT_GE(level->region.max[k], 3.9);
+      EXPECT_LE(level->region.max[k], 6.0);
+    }
+    EXPECT_GE(level->region.min[2], 86.0);
+    EXPECT_LE(level->region.max[2], 94.0);
+    for (const auto& c : arc.constraints) {  // the box says what the Tray's axes would
+      EXPECT_FALSE(c.object == "Tray" && c.quantity != Quantity::kOrientation &&
+                   c.quantity != Quantity::kPosition && c.quantity != Quantity::kVelocity)
+          << strategy::toShortString(c);
+      EXPECT_FALSE(c.object.starts_with("Bottle") && c.quantity == Quantity::kOrientation)
+          << strategy::toShortString(c);
+    }
+  }
+  expectHoldsOnTraining(learned.strategy, {demos, keyframes});
+}
+
+/// Four demonstrations: H2 lifts a Cup (10 cm tall) from its own start, then slides it to an
+/// end spread `spread` m across in x between the demonstrations.
+std::pair<std::vector<Demonstration>, std::vector<std::vector<double>>> slideDemos(double spread) {
+  std::vector<Demonstration> demos;
+  std::vector<std::vector<double>> keyframes;
+  for (int d = 0; d < 4; ++d) {
+    Demonstration demo;
+    demo.name = "slide_" + std::to_string(d);
+    demo.scene.objects = {sceneObject("Cup", 0.1, "H2")};
+    const Eigen::Vector3d start(0.3 + 0.04 * d, -0.3, 0.8);
+    const Eigen::Vector3d up = start + Eigen::Vector3d(0, 0, 0.1);
+    const Eigen::Vector3d end(0.6 + spread * (d / 3.0 - 0.5), -0.1 + 0.003 * d, 0.9);
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i * kDt;
+      demo.times.push_back(t);
+      const Eigen::Vector3d at = t < 2
+                                     ? Eigen::Vector3d(start + minimumJerk(t / 2) * (up - start))
+                                     : Eigen::Vector3d(up + minimumJerk((t - 2) / 2) * (end - up));
+      demo.poses["H2"].push_back({at, Eigen::Quaterniond::Identity()});
+    }
+    keyframes.push_back({0.0, 2.0, demo.times.back()});
+    demos.push_back(std::move(demo));
+  }
+  return {demos, keyframes};
+}
+
+TEST(StrategyLearningTest, TheEndKeepsAPlaceTheDemonstrationsAgreeOnNotWhereTheyStopped) {
+  const auto [together, together_keys] = slideDemos(0.02);
+  const LearnedStrategy target = learnStrategy(together, together_keys);
+  const auto& end = target.strategy.nodes.back().constraints;
+  const auto* place = find(end, "Cup.opening", Quantity::kPosition);  // the cup or its opening
+  const double z = place ? 0.95 : 0.9;
+  if (!place) place = find(end, "Cup", Quantity::kPosition);
+  ASSERT_NE(place, nullptr) << strategy::strategyYaml(target.strategy);
+  EXPECT_EQ(outside(*place, {Eigen::VectorXd(Eigen::Vector3d(0.6, -0.1, z))}), 0);
+  EXPECT_EQ(outside(*place, {Eigen::VectorXd(Eigen::Vector3d(0.7, -0.1, z))}), 1);
+  const auto [apart, apart_keys] = slideDemos(0.4);  // 40 cm apart: left anywhere
+  const LearnedStrategy anywhere = learnStrategy(apart, apart_keys);
+  for (const auto& c : anywhere.strategy.nodes.back().constraints)
+    EXPECT_NE(c.quantity, Quantity::kPosition) << strategy::toShortString(c);
+  expectHoldsOnTraining(target.strategy, {together, together_keys});
+}
+
+TEST(StrategyLearningTest, AFreeObjectIsLeftAloneWhereItStandsUntilItMoves) {
+  // A Block (free, recorded) stands at another place in each demonstration while H1 comes down
+  // above it, then moves with H1 as it is lifted.
+  std::vector<Demonstration> demos;
+  std::vector<std::vector<double>> keyframes;
+  for (int d = 0; d < 4; ++d) {
+    Demonstration demo;
+    demo.name = "lift_" + std::to_string(d);
+    demo.scene.objects = {sceneObject("Block", 0.12, "")};
+    const Eigen::Vector3d block(0.5 + 0.06 * d, -0.1 + 0.05 * (d % 2), 0.8);
+    const Eigen::Vector3d hand_start(0.3, 0.2, 1.1);
+    const Eigen::Vector3d above = block + Eigen::Vector3d(0, 0, 0.06);
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i * kDt;
+      demo.times.push_back(t);
+      const double lift = 0.15 * minimumJerk(std::clamp((t - 2) / 2, 0.0, 1.0));
+      const Eigen::Vector3d hand =
+          t < 2 ? Eigen::Vector3d(hand_start + minimumJerk(t / 2) * (above - hand_start))
+                : Eigen::Vector3d(above + Eigen::Vector3d(0, 0, lift));
+      demo.poses["H1"].push_back({hand, Eigen::Quaterniond::Identity()});
+      demo.poses["Block"].push_back(
+          {block + Eigen::Vector3d(0, 0, lift), Eigen::Quaterniond::Identity()});
+    }
+    keyframes.push_back({0.0, 2.0, demo.times.back()});
+    demos.push_back(std::move(demo));
+  }
+  const LearnedStrategy learned = learnStrategy(demos, keyframes);
+  const auto standing = [](const strategy::DomainConstraint& c) {
+    return c.object.starts_with("Block");
+  };
+  for (const auto& c : learned.strategy.arcs[0].constraints)
+    EXPECT_FALSE(standing(c)) << strategy::toShortString(c);
+  for (const auto& c : learned.strategy.nodes[1].constraints)
+    EXPECT_FALSE(standing(c)) << strategy::toShortString(c);
+  // The hand's way to the block is in the block's frame, wherever it stands.
+  const auto* approach = find(learned.strategy.nodes[1].constraints, "H1", Quantity::kPosition);
+  ASSERT_NE(approach, nullptr) << strategy::strategyYaml(learned.strategy);
+  EXPECT_TRUE(approach->region.frame.starts_with("Block")) << strategy::toShortString(*approach);
+  expectHoldsOnTraining(learned.strategy, {demos, keyframes});
 }
 
 TEST(StrategyLearningTest, AHandThatMovesInAMinorityOfDemonstrationsIsHeldStill) {

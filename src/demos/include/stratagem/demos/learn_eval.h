@@ -152,6 +152,7 @@ struct LearnEvalRow {
   /// at t = T s" (the first violation of the plan).
   std::vector<std::string> plan_outcomes;
   strategy::StrategyGraph learned;  ///< the learned strategy
+  std::string learned_yaml;         ///< the learned strategy as `learn` writes it
 };
 
 /// What evaluateLearning found.

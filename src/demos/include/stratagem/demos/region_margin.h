@@ -8,8 +8,9 @@
 /// of those bounds, as a person's would, and still satisfy the true strategy (each narrowed
 /// region lies inside the true one).
 ///
-/// Only caps, rings, radii, nodes' boxes, cylinder heights where an arc starts inside the same
-/// narrowed cylinder, and durations are narrowed: an arc's region and the regions of its end
+/// Only caps, rings, radii, nodes' boxes, arcs' orientation boxes and boxes between two nodes'
+/// same boxes, cylinder heights where an arc starts inside the same narrowed cylinder, and
+/// durations are narrowed: an arc's region and the regions of its end
 /// nodes must keep a common part, and narrowing an arc's other bounds breaks that (a descent whose
 /// arc allows heights down to the node's target height, fingers closing from a joint bound). Caps
 /// narrowed by one factor stay nested when they were.
@@ -29,7 +30,9 @@ namespace stratagem::demos {
 /// narrowed cylinder (object, quantity, frame and offset): its start node's own, or, when one
 /// arc leads into that node, the one that arc holds; never past its end nodes' heights (a
 /// bottle kept well below the top of the cylinder above a cup while it tilts, while a descent
-/// from a free start keeps all its height).
+/// from a free start keeps all its height). An arc's box is narrowed like a node's, never past
+/// the same box of either end node, when it is an orientation box (rpy, degrees) or both end
+/// nodes bound the same box (object, quantity, frame, offset).
 /// Everything else is kept (arcs' boxes bound the way there: a descent to the node's height).
 /// Throws UsageError for a fraction outside [0, 0.5).
 strategy::StrategyGraph withRegionMargin(strategy::StrategyGraph strategy, double fraction);

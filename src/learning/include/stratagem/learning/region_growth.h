@@ -7,8 +7,10 @@
 ///
 /// The bounds that grow, in order: a box's min and max per component (min_0, max_0, min_1,
 /// ...), a sphere's [r_in, r_out], a cylinder's [r_in, r_out, z_min, z_max], a direction cone's
-/// [a_min, a_max] in degrees. An angle box (orientation, in degrees) and a solid cone on
-/// positions have none: they keep their fit. Values are measured in the constraint's frame (as
+/// [a_min, a_max] in degrees; an angle box (orientation, in degrees) grows like a box, each rpy
+/// angle in degrees unwrapped to within 180 degrees of the box's centre (a box grown past a
+/// whole turn frees that angle, and the pitch stays within [-90, 90]). A solid cone on
+/// positions has none: it keeps its fit. Values are measured in the constraint's frame (as
 /// constrainedValues gives them) and taken into the region's offset as the constraints module
 /// does.
 
@@ -37,8 +39,8 @@ std::vector<double> boundLimits(const strategy::DomainConstraint& constraint);
 /// two demonstrations, none empty) and bound, how far the `share`-quantile (in (0, 1]) of d's
 /// coordinates passes the extreme coordinate of the other demonstrations; per bound the mean
 /// over the demonstrations: the expected shortfall of a demonstration not seen. Only the
-/// region's type and offset are used, not its limits. Throws UsageError for fewer than two
-/// demonstrations, an empty one or a share out of range.
+/// region's type and offset are used, not its limits (an angle box's centre too). Throws UsageError
+/// for fewer than two demonstrations, an empty one or a share out of range.
 std::vector<double> leaveOneOutGrowth(const strategy::DomainConstraint& constraint,
                                       const std::vector<std::vector<Eigen::VectorXd>>& demos,
                                       double share);

@@ -12,8 +12,9 @@
 ///   a fixed scene object (not held, and without pose channels or staying within the still
 ///   thresholds in the demonstration) — with position (box, sphere, cylinder;
 ///   solid cones only with LearningOptions::position_cones: near its apex a cone is a sliver
-///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone) and velocity
-///   (box, sphere, cylinder, cone; unless LearningOptions::velocity is off); every hand G<n>
+///   that few demonstrations fit too tightly), axis_z / axis_x / axis_y (cone), orientation
+///   (an rpy box, degrees) and velocity (box, sphere, cylinder, cone; unless
+///   LearningOptions::velocity is off); every hand G<n>
 ///   with joints (box); every sensor F<n> with force (every type);
 /// - frames: world and every scene object and feature, moving or standing still (a cup standing
 ///   at a new place in each demonstration is where only its own frame keeps a region tight),
@@ -81,23 +82,33 @@
 /// keeps it while its height grows. With one
 /// demonstration, which shows no spread, by LearningOptions::prior_growth (prior_growth_deg for
 /// cone angles) at every bound. The growth is halved (at most 6 times, then none) until the
-/// region is still what kept it: informative, or a node's change. Solid cones on positions and
-/// angle boxes keep their fit.
+/// region is still what kept it: informative, or a node's change. Solid cones on positions
+/// keep their fit.
 ///
-/// The arc from `start` keeps only direction cones (axes, forces): the start is wherever the
+/// Orientation boxes: a body's orientation is a candidate only where the body keeps it over the
+/// whole demonstrations (every rpy angle within twice the half-angle of a cone of V / W =
+/// max_invariant_ratio: a tray kept level, a cup kept at one heading); a body that turns is left
+/// to its axes, and an orientation box is never a node's change. A box and the axes of one body
+/// are one key (the box fixes every axis); its V / W is ranked as (V / W)^(2/3), per two of its
+/// three angles as a direction's, and directions' world preference applies to it.
+///
+/// The arc from `start` keeps only rotations (direction cones: axes, forces; orientation
+/// boxes): the start is wherever the
 /// robot stands, and a position or velocity tube through the path from one start need not hold
 /// at another, where it would forbid every plan (a cup held a few millimetres otherwise).
 ///
-/// Nodes n1 ... n(K-2) get constraints likewise from the values at their keyframes, one per
-/// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg (one
-/// demonstration gives a point, which no planner reaches exactly); positions not as cones
+/// Nodes n1 ... end get constraints likewise from the values at their keyframes, one per
+/// demonstration, fitted with a padding of at least min_node_size / min_node_angle_deg when
+/// there is one demonstration (it gives a point, which no planner reaches exactly; several
+/// spread, and their growth sizes the region); positions not as cones
 /// (through a few points a solid cone fits a sliver), no velocities (a node is an instant).
 /// A node constrains only what the arc into it moves: a body that arc holds still (a group
 /// not in its `moving`) is where the previous node left it, and would only take a slot. A
 /// node's region is also informative when it is a change the arc into it makes: none of the
 /// previous node's values lie in it and V / W <= max_change_ratio (a bottle tilted at the
-/// "tilted" node: the tilt ring is wide, but the bottle was upright before). `start` and
-/// `end` get none (the start is where the robot is).
+/// "tilted" node: the tilt ring is wide, but the bottle was upright before). `start` gets none
+/// (the start is where the robot is); `end` is where the task leaves things (the cup slid to
+/// its target).
 /// Durations: arc k allows [min, max * (1 + m)] of the demonstrated durations of segment k,
 /// m = duration_margin, and at least 0.05 s: never faster than the fastest demonstration (the
 /// demonstrations may go as fast as the task allows, and a planner reaches a node as soon as it
@@ -130,8 +141,8 @@ struct LearningOptions {
   std::filesystem::path scene;            ///< default scene written (may be empty)
   double padding = 0.001;                 ///< added to every region's outer bounds (m, m/s, N, rad)
   double angle_padding_deg = 0.5;         ///< added to every cone's and angle box's bounds
-  double min_node_size = 0.003;           ///< least padding of node regions (m, m/s, N, rad)
-  double min_node_angle_deg = 1.0;        ///< least angle padding of node regions
+  double min_node_size = 0.003;           ///< least padding of node regions from one demonstration
+  double min_node_angle_deg = 1.0;        ///< least angle padding of those (degrees)
   double workspace_margin = 0.1;          ///< grows the workspace box on each side
   double max_workspace_ratio = 0.1;       ///< largest V / W of an informative region
   double max_sweep_ratio = 0.33;          ///< largest V / V_all of an informative region
