@@ -443,19 +443,21 @@ bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) 
 /// An arm's reach, m: an object frame this far from a position is no better than the world.
 constexpr double kReach_m = 1.0;
 
-/// The order of kept candidates, smallest first: log(V / W), less log(1.1) for a direction in
+/// The order of kept candidates, smallest first: log(V / W) (an orientation box's per two of its
+/// angles, comparableRatio), less log(1.1) for a rotation in
 /// the world frame (gravity) and again for axis_z (a cylinder's axis: the one "upright" speaks
 /// of), less log(2) for anything else in an object frame (it transfers to other scenes: where
 /// the demonstrations cannot tell, as one demonstration cannot, the object frame wins; a
 /// FrameKind::kNamed frame: an obstacle's frame instead counts as twice its V / W, so that
-/// it wins only when it fits clearly better than the world) and again for the position of a
-/// feature (the point a task is about: a bottle's opening, not its
-/// centre). A position's object-frame preference fades with its distance d from the frame's
-/// origin, log(2) - log(1 + d / kReach_m) (never below 0), so that among frames that fit alike
-/// the nearest object wins (the cup poured into, not the table under it). A round position
-/// region (sphere, cylinder) counts as 10% off V / W against a box: a box reaches out at its
-/// corners, where no demonstration went. So one region in two frames of one rotation, or
-/// regions a hair of motion apart, go the preferred way.
+/// it wins only when it fits clearly better than the world), less log(1.1) for the position of
+/// a feature (the point a task is about, where its region is as small as the centre's: an
+/// upright bottle's opening; a cup tilting a little keeps its centre in the tighter place). A
+/// position's object-frame preference fades with its distance d from the frame's origin, log(2) -
+/// log(1 + d / kReach_m) (never below 0), so that among frames that fit alike the nearest object
+/// wins (the cup poured into, not the table under it). A round position region (sphere, cylinder)
+/// counts as 10% off V / W against a box: a box reaches out at its corners, where no demonstration
+/// went. So one region in two frames of one rotation, or regions a hair of motion apart, go the
+/// preferred way.
 double rank(const Scored& s) {
   const bool world = s.candidate->frame == "world";
   const double nearness = std::max(0.0, std::log(2.0) - std::log1p(s.distance / kReach_m));

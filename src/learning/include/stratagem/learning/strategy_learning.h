@@ -63,16 +63,15 @@
 /// body — counts as up to half of V / W (it transfers to other scenes; one
 /// demonstration cannot tell a still cup's frame from the world), less with the distance d of a
 /// position from the frame's origin (a factor 2 / (1 + d / 1 m), at least 1: among frames that fit
-/// alike the nearest object wins), and a feature's position counts as half (the point a task
-/// is about: an opening, not a centre). The frame of a fixed object with no feature named (an
-/// obstacle: a new scene need not have it) counts as twice V / W: it must fit clearly better
-/// than the world. A round position region (sphere, cylinder) counts as 10% off V / W against a
-/// box, whose corners reach where no demonstration went. Where the object moved between
-/// demonstrations, its
-/// frame's region is the smaller one by far. Each kept constraint in an object frame is
-/// reported with the best world-frame alternative and why it lost.
-/// So one region in two frames of one rotation, or regions a hair of motion apart, go the
-/// preferred way; then the earlier object.
+/// alike the nearest object wins), and a feature's position counts as 10% off (the point a task
+/// is about, an opening, where its region is as small as the centre's). The frame of a fixed object
+/// with no feature named (an obstacle: a new scene need not have it) counts as twice V / W: it must
+/// fit clearly better than the world. A round position region (sphere, cylinder) counts as 10% off
+/// V / W against a box, whose corners reach where no demonstration went. Where the object moved
+/// between demonstrations, its frame's region is the smaller one by far. Each kept constraint in an
+/// object frame is reported with the best world-frame alternative and why it lost. So one region in
+/// two frames of one rotation, or regions a hair of motion apart, go the preferred way; then the
+/// earlier object.
 ///
 /// Growth beyond the demonstrations' hull: every kept region is grown, bound by bound, by how
 /// far one demonstration passes that bound of the region fitted to the others (leave-one-out:
@@ -209,7 +208,9 @@ inline constexpr const char* kFrameRule =
     "moving body's by up to 2x, less with the distance from it (log 2 - log(1 + d / 1 m)); the "
     "frame of a fixed object without features (an obstacle a new scene need not have) must be "
     "2x smaller than the world's. Where world and object fit alike the object wins; where the "
-    "object moved between demonstrations its region is the smaller one.";
+    "object moved between demonstrations its region is the smaller one. An orientation box is "
+    "a candidate only for a body that keeps its orientation throughout, and is ranked per two "
+    "of its three angles.";
 
 /// What learning found on one arc (or, with from == to, one node).
 struct ArcReport {
