@@ -10,6 +10,7 @@
 
 #include "stratagem/core/error.h"
 #include "stratagem/core/pose.h"
+#include "stratagem/learning/grasp_learning.h"
 #include "stratagem/learning/learning_metrics.h"
 #include "stratagem/learning/region_fit.h"
 #include "stratagem/learning/region_growth.h"
@@ -882,6 +883,11 @@ std::vector<std::string> heldStill(const std::vector<Demonstration>& demos,
   return still;
 }
 
+/// Grasp learning's thresholds: the learner's still and move thresholds.
+GraspLearningOptions graspOptions(const LearningOptions& o) {
+  return {o.still_distance, o.still_angle_deg, o.move_distance};
+}
+
 // ---- checks --------------------------------------------------------------------------------
 
 void checkOptions(const LearningOptions& o) {
@@ -994,6 +1000,7 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
         heldStill(smoothed, arc, segmentRanges(demos, keyframes, k), options), report);
     graph.arcs.push_back(std::move(arc));
   }
+  addGrasps(graph, learnGrasps(smoothed, keyframes, graspOptions(options)));
   strategy::checkStructure(graph);
   learned.report.seconds = termination.elapsedSeconds();
   return learned;
