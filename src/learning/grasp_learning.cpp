@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "demo_measures.h"
 #include "stratagem/core/error.h"
 #include "stratagem/core/pose.h"
 #include "stratagem/learning/constrained_values.h"
@@ -11,14 +12,6 @@ namespace stratagem::learning {
 namespace {
 
 using Range = std::pair<std::size_t, std::size_t>;
-
-std::size_t nearestSample(const std::vector<double>& times, double t) {
-  const auto next = std::lower_bound(times.begin(), times.end(), t);
-  if (next == times.begin()) return 0;
-  if (next == times.end()) return times.size() - 1;
-  const auto i = static_cast<std::size_t>(next - times.begin());
-  return t - times[i - 1] <= times[i] - t ? i - 1 : i;
-}
 
 /// Samples of segment k (node k to node k + 1) of demonstration d.
 Range segment(const std::vector<Demonstration>& demos,
@@ -70,28 +63,11 @@ std::vector<std::string> handsOf(const Demonstration& demo) {
   return out;
 }
 
-/// The largest extent of a scene object's shape, m (a mesh's: kMeshReach_m).
-constexpr double kMeshReach_m = 0.1;
-double sizeOf(const robot::SceneObject& object) {
-  const robot::CollisionShape& shape = object.shape;
-  switch (shape.kind) {
-    case robot::CollisionShape::Kind::kBox:
-      return shape.size.maxCoeff();
-    case robot::CollisionShape::Kind::kSphere:
-      return 2 * shape.size.x();
-    case robot::CollisionShape::Kind::kCylinder:
-      return std::max(2 * shape.size.x(), shape.size.y());
-    case robot::CollisionShape::Kind::kMesh:
-      return kMeshReach_m;
-  }
-  return kMeshReach_m;
-}
-
 /// Whether the hand TCP is within the object's size of it at node k in most demonstrations.
 bool handNear(const std::vector<Demonstration>& demos,
               const std::vector<std::vector<double>>& keyframes, const LearnedGrasp& grasp,
               std::size_t k) {
-  const double reach = sizeOf(*demos.front().scene.findObject(grasp.object));
+  const double reach = objectSize(*demos.front().scene.findObject(grasp.object));
   std::size_t count = 0;
   for (std::size_t d = 0; d < demos.size(); ++d) {
     const std::size_t i = nearestSample(demos[d].times, keyframes[d][k]);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "demo_measures.h"
 #include "region_spec_of.h"
 #include "stratagem/constraints/frame_change.h"
 #include "stratagem/constraints/region.h"
@@ -268,11 +269,7 @@ RegionOverlap overlapOf(const PlacedRegion& learned, const PlacedRegion& truth, 
 
 /// The index of the sample of `demo` nearest `time`.
 std::size_t nearestSample(const Demonstration& demo, double time) {
-  const auto after = std::lower_bound(demo.times.begin(), demo.times.end(), time);
-  if (after == demo.times.begin()) return 0;
-  if (after == demo.times.end()) return demo.times.size() - 1;
-  const auto i = static_cast<std::size_t>(after - demo.times.begin());
-  return time - demo.times[i - 1] <= demo.times[i] - time ? i - 1 : i;
+  return learning::nearestSample(demo.times, time);
 }
 
 /// Whether a value measured in the region's frame (constrainedValues) lies in the region at

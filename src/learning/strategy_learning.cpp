@@ -8,6 +8,7 @@
 #include <optional>
 #include <tuple>
 
+#include "demo_measures.h"
 #include "stratagem/core/error.h"
 #include "stratagem/core/pose.h"
 #include "stratagem/learning/grasp_learning.h"
@@ -556,25 +557,10 @@ struct Span {
   bool end = false;                      ///< the end node
 };
 
-/// The size of what a hand TCP or a shapeless object is, m: a hand's.
-constexpr double kHandSize_m = 0.1;
-
-/// The largest extent of the entity's object (its shape's), or kHandSize_m.
-double objectSize(const Demonstration& demo, const std::string& entity) {
+/// The largest extent of the entity's object, or kHandSize_m for a hand TCP.
+double entitySize(const Demonstration& demo, const std::string& entity) {
   const robot::SceneObject* object = demo.scene.findObject(entity.substr(0, entity.find('.')));
-  if (!object) return kHandSize_m;
-  const robot::CollisionShape& shape = object->shape;
-  switch (shape.kind) {
-    case robot::CollisionShape::Kind::kBox:
-      return shape.size.maxCoeff();
-    case robot::CollisionShape::Kind::kSphere:
-      return 2 * shape.size.x();
-    case robot::CollisionShape::Kind::kCylinder:
-      return std::max(2 * shape.size.x(), shape.size.y());
-    case robot::CollisionShape::Kind::kMesh:
-      return kHandSize_m;
-  }
-  return kHandSize_m;
+  return object ? objectSize(*object) : kHandSize_m;
 }
 
 /// The largest extent of a position region, m (infinite for a cone).
@@ -602,7 +588,7 @@ double largestExtent(const strategy::Region& r) {
 bool isAPlace(const Learner& learner, const Scored& s) {
   return s.candidate->object.quantity != Quantity::kPosition ||
          largestExtent(s.fit.region) <=
-             objectSize(learner.demos.front(), s.candidate->object.object);
+             entitySize(learner.demos.front(), s.candidate->object.object);
 }
 
 /// Whether an arc from the start node takes the candidate: rotations only (directions and
@@ -730,14 +716,6 @@ std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner, const
 }
 
 // ---- keyframes, durations, moving groups ------------------------------------------------------
-
-std::size_t nearestSample(const std::vector<double>& times, double t) {
-  const auto next = std::lower_bound(times.begin(), times.end(), t);
-  if (next == times.begin()) return 0;
-  if (next == times.end()) return times.size() - 1;
-  const auto i = static_cast<std::size_t>(next - times.begin());
-  return t - times[i - 1] <= times[i] - t ? i - 1 : i;
-}
 
 [[noreturn]] void refuse(const Demonstration& demo, const std::string& problem,
                          const std::string& key, const std::string& value) {
