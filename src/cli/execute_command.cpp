@@ -105,6 +105,9 @@ RegisteredCommand addExecute(CLI::App& app) {
   cmd->add_option("--tracking-tolerance", e.tracking_tolerance,
                   "Farther from the plan than this (rad, m) triggers a replanning")
       ->capture_default_str();
+  cmd->add_flag("!--no-feed-forward", e.feed_forward,
+                "Track the piecewise-linear path with the position servo alone (no smooth "
+                "reference, no velocity or inertia feed-forward: the earlier controller)");
   cmd->add_flag("!--no-replan", e.replan, "Never plan again (play the plan as it is)");
   cmd->add_flag("!--blind", e.conditional_arcs,
                 "Ignore conditional arcs and guards: the nodes are reached at their planned times "

@@ -12,6 +12,7 @@
 #include "stratagem/core/error.h"
 #include "stratagem/core/termination.h"
 #include "stratagem/planning/planning_problem.h"
+#include "stratagem/planning/time_parameterization.h"
 #include "stratagem/robot/kinematics.h"
 
 namespace stratagem::execution {
@@ -147,7 +148,8 @@ class Run {
              options.sim),
         moving_(movingObjects(plan_scene, graph)),
         data_(robot),
-        workspace_(robot) {
+        workspace_(robot),
+        reference_(robot.dof()) {
     execution_.joint_names = robot.jointNames();
     startStretch(plan, graph.nodes.front().id);
     watch();
@@ -172,8 +174,7 @@ class Run {
         fail(fmt::format("not at the end after {:.1f} s", limit));
         break;
       }
-      q_ref_ = reference(sim_.time() + control - stretch_start_);
-      sim_.track(q_ref_);
+      step(control);
       readSensors();
       if (!forcesWithinLimit()) break;
       const double t = sim_.time();
@@ -189,9 +190,24 @@ class Run {
   }
 
  private:
+  /// One control period. With feed-forward the servo and feed-forward take the reference of
+  /// now (the forces of a step act from now; the step's end state is then where the reference
+  /// is at its end); without, the target is the path at the period's end, as before. q_ref_ is
+  /// the reference at the period's end, what the state reached is compared with.
+  void step(double control) {
+    const double now = sim_.time() - stretch_start_;
+    reference(options_.feed_forward ? now : now + control, reference_);
+    sim_.track(reference_);
+    if (options_.feed_forward) {
+      reference(now + control, reference_);
+    }
+    q_ref_ = reference_.q;
+  }
+
   /// Tracks `path` from now on; its nodes after `from` are pending.
   void startStretch(const planning::TimedPath& path, const std::string& from) {
     stretch_ = path;
+    if (options_.feed_forward) smooth_ = ReferenceTrajectory(path);
     stretch_start_ = sim_.time();
     pending_.clear();
     for (const auto& [id, time] : path.node_times)
@@ -202,19 +218,32 @@ class Run {
   /// The target at stretch time tau: the path, or beyond the planned end of a guarded arc
   /// whose guard has not held yet, on along the arc's direction (a guarded move goes on until
   /// its condition holds), for at most guard_extension of the arc's joint travel.
-  Eigen::VectorXd reference(double tau) const {
+  /// Written into `out` with its velocity and acceleration: the smooth reference with
+  /// feed-forward, else the piecewise-linear path at rest (no allocation on the path).
+  void reference(double tau, ReferenceState& out) const {
     if (pending_.empty() || tau <= pending_.front().first ||
         !guardedNode(pending_.front().second)) {
-      return pathAt(stretch_, tau);
+      if (options_.feed_forward) return smooth_.evaluate(tau, out);
+      out.q = pathAt(stretch_, tau);
+      out.qd.setZero();
+      out.qdd.setZero();
+      return;
     }
     const double end = pending_.front().first;
     const double begin = arcBegin();
     const Eigen::VectorXd to = pathAt(stretch_, end);
     const Eigen::VectorXd travel = to - pathAt(stretch_, begin);
-    if (!(end > begin) || travel.norm() == 0) return to;
-    const double share =
-        options_.guard_extension * std::min(1.0, (tau - end) / options_.guard_extension_s);
-    return to + share * travel;
+    out.qd.setZero();
+    out.qdd.setZero();
+    if (!(end > begin) || travel.norm() == 0) {
+      out.q = to;
+      return;
+    }
+    const double ramp = (tau - end) / options_.guard_extension_s;
+    out.q = to + options_.guard_extension * std::min(1.0, ramp) * travel;
+    if (options_.feed_forward && ramp < 1) {
+      out.qd = (options_.guard_extension / options_.guard_extension_s) * travel;
+    }
   }
 
   /// The stretch time the arc into the next pending node began: the last node reached.
@@ -397,8 +426,20 @@ class Run {
     if (!solved.solved()) {
       return fail(fmt::format("replanning from {} failed: {}", node, solved.message));
     }
-    startStretch(planning::toTimedPath(solved), node);
+    startStretch(timed(rest, solved), node);
     return true;
+  }
+
+  /// The replanned path timed as `plan` times a plan (within the velocity limits and
+  /// options_.replan_acceleration, the node times consistent): the planner's tick timing
+  /// starts and stops at full speed, which no feed-forward should follow. The tick timing
+  /// when the timing cannot keep the limits.
+  planning::TimedPath timed(const StrategyGraph& rest, const planning::Plan& solved) const {
+    const planning::PlanningProblem problem(robot_, known_, rest, replanningStart(),
+                                            options_.parameters);
+    planning::TimeOptions timing;
+    timing.acceleration_limits = {options_.replan_acceleration};
+    return planning::parameterizeTime(problem, solved, timing).path;
   }
 
   /// The configuration indices the arc from `from` to `to` holds still (outside its `moving`
@@ -586,6 +627,8 @@ class Run {
   constraints::ConstraintWorkspace workspace_;
   std::vector<Wrench> readings_;
   planning::TimedPath stretch_;
+  ReferenceTrajectory smooth_;  ///< through stretch_ (with feed-forward)
+  ReferenceState reference_;    ///< the reference of this control period
   double stretch_start_ = 0;
   std::vector<std::pair<double, std::string>> pending_;  ///< (stretch time, node), earliest first
   std::string current_;
@@ -613,6 +656,8 @@ void checkExecutionOptions(const ExecutionOptions& o) {
   if (!(o.guard_extension >= 0)) throw UsageError("execute: the guard extension must be >= 0");
   if (!(o.guard_extension_s > 0)) throw UsageError("execute: guard_extension_s must be > 0");
   if (!(o.max_force > 0)) throw UsageError("execute: the force limit must be > 0");
+  if (!(o.replan_acceleration > 0 && std::isfinite(o.replan_acceleration)))
+    throw UsageError("execute: the replanning's acceleration limit must be a number > 0");
   planning::checkParameters(o.parameters);
 }
 

@@ -328,7 +328,19 @@ struct SimulatedWorld::State {
     std::vector<int> below;  ///< the bodies of the subtree below the sensor, its own first
   };
   std::map<std::string, SensorAddress> sensors;
-  std::vector<mjtNum> jacobian;  ///< 3 x nv, row-major: a held object's centre's Jacobian
+  std::vector<mjtNum> jacobian;    ///< 3 x nv, row-major: a held object's centre's Jacobian
+  std::vector<mjtNum> jacobian_r;  ///< 3 x nv, row-major: its rotational Jacobian
+  /// A robot dof and where its reference comes from: configuration index `index` times
+  /// `multiplier` (a mimic joint follows its leader's velocity and acceleration so scaled).
+  struct DofReference {
+    int dof = 0;
+    int index = 0;
+    double multiplier = 1;
+  };
+  std::vector<DofReference> dof_references;  ///< every robot dof, mimic joints included
+  std::vector<mjtNum> qacc_reference;        ///< nv: the reference acceleration of every dof
+  std::vector<mjtNum> inertia_torque;        ///< nv: M(q) qacc_reference
+  ReferenceState at_rest;                    ///< track(target)'s reference: target, at rest
   Rng rng;
 
   State(const RobotModel& r, const SimOptions& o) : robot(r), options(o), rng(o.seed) {}
@@ -377,6 +389,64 @@ struct SimulatedWorld::State {
     }
   }
 
+  /// Adds to qfrc_applied the joint torques that accelerate every held object as the robot's
+  /// reference acceleration moves its holder: J^T (m a, I alpha) of its centre, with
+  /// (a, alpha) = J qacc_reference (the velocity product terms are left to the servo).
+  void accelerateWeldedPayloads() {
+    const auto nv = static_cast<std::size_t>(model->nv);
+    for (const auto& [object, holder] : holders) {
+      const int body = object_bodies.at(object);
+      const int tip = model->eq_obj1id[welds.at({object, holder})];
+      jacobian.resize(3 * nv);
+      jacobian_r.resize(3 * nv);
+      mj_jac(model, data, jacobian.data(), jacobian_r.data(), data->xipos + 3 * body, tip);
+      Eigen::Vector3d a = Eigen::Vector3d::Zero(), alpha = Eigen::Vector3d::Zero();
+      for (const DofReference& r : dof_references) {
+        const double qdd = qacc_reference[static_cast<std::size_t>(r.dof)];
+        for (std::size_t k = 0; k < 3; ++k) {
+          a[static_cast<Eigen::Index>(k)] +=
+              jacobian[k * nv + static_cast<std::size_t>(r.dof)] * qdd;
+          alpha[static_cast<Eigen::Index>(k)] +=
+              jacobian_r[k * nv + static_cast<std::size_t>(r.dof)] * qdd;
+        }
+      }
+      Eigen::Matrix3d R;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R(r, c) = data->ximat[9 * body + 3 * r + c];
+      const Eigen::Vector3d principal(model->body_inertia + 3 * body);
+      const Eigen::Vector3d force = model->body_mass[body] * a;
+      const Eigen::Vector3d torque = R * principal.asDiagonal() * R.transpose() * alpha;
+      for (const DofReference& r : dof_references) {
+        const auto dof = static_cast<std::size_t>(r.dof);
+        for (std::size_t k = 0; k < 3; ++k) {
+          data->qfrc_applied[dof] +=
+              jacobian[k * nv + dof] * force[static_cast<Eigen::Index>(k)] +
+              jacobian_r[k * nv + dof] * torque[static_cast<Eigen::Index>(k)];
+        }
+      }
+    }
+  }
+
+  /// The feed-forward of `reference` into qfrc_applied, on top of the compensation: the
+  /// damping's share of the reference velocity and M(q) qdd of the reference acceleration.
+  ///
+  /// MuJoCo's Euler step integrates joint damping implicitly: it solves (M + h D) qacc = force,
+  /// so the force that gives qdd is (M + h D) qdd; the h D qdd share is added here.
+  void feedForward(const ReferenceState& reference) {
+    const double h = model->opt.timestep;
+    for (const DofReference& r : dof_references) {
+      const double qd = r.multiplier * reference.qd[r.index];
+      const double qdd = r.multiplier * reference.qdd[r.index];
+      qacc_reference[static_cast<std::size_t>(r.dof)] = qdd;
+      data->qfrc_applied[r.dof] += model->dof_damping[r.dof] * (qd + h * qdd);
+    }
+    mj_mulM(model, data, inertia_torque.data(), qacc_reference.data());
+    for (const DofReference& r : dof_references) {
+      data->qfrc_applied[r.dof] += inertia_torque[static_cast<std::size_t>(r.dof)];
+    }
+    accelerateWeldedPayloads();
+  }
+
   void weld(const std::string& object, const std::string& holder) {
     const int eq = welds.at({object, holder});
     const int tip = model->eq_obj1id[eq];
@@ -420,10 +490,22 @@ SimulatedWorld::SimulatedWorld(const RobotModel& robot, const robot::Scene& scen
         s.id(mjOBJ_JOINT, "joint:" + robot.joints()[static_cast<std::size_t>(j)].name);
     s.joint_qpos.push_back(s.model->jnt_qposadr[joint]);
   }
+  std::vector<int> index_of(robot.joints().size(), -1);
+  for (std::size_t i = 0; i < robot.activeJoints().size(); ++i)
+    index_of[static_cast<std::size_t>(robot.activeJoints()[i])] = static_cast<int>(i);
   for (const robot::Joint& j : robot.joints()) {
     if (j.type == JointType::kFixed) continue;
-    s.robot_dofs.push_back(s.model->jnt_dofadr[s.id(mjOBJ_JOINT, "joint:" + j.name)]);
+    const int dof = s.model->jnt_dofadr[s.id(mjOBJ_JOINT, "joint:" + j.name)];
+    s.robot_dofs.push_back(dof);
+    const auto self = static_cast<std::size_t>(&j - robot.joints().data());
+    const int index = j.mimic ? index_of[static_cast<std::size_t>(j.mimic->joint)] : index_of[self];
+    if (index >= 0) {
+      s.dof_references.push_back({dof, index, j.mimic ? j.mimic->multiplier : 1.0});
+    }
   }
+  s.qacc_reference.assign(static_cast<std::size_t>(s.model->nv), 0);
+  s.inertia_torque.assign(static_cast<std::size_t>(s.model->nv), 0);
+  s.at_rest = ReferenceState(robot.dof());
   for (const robot::Link& link : robot.links())
     s.robot_bodies.insert(s.id(mjOBJ_BODY, "link:" + link.name));
   // the start: every joint (mimic ones from their leaders), the targets there
@@ -481,14 +563,29 @@ double SimulatedWorld::time() const { return state_->data->time; }
 void SimulatedWorld::track(const Eigen::VectorXd& target) {
   State& s = *state_;
   if (target.size() != s.robot.dof()) throw UsageError("track: a target of the wrong size");
-  for (int a = 0; a < s.model->nu; ++a) s.data->ctrl[a] = target[a];
+  s.at_rest.q = target;
+  track(s.at_rest);
+}
+
+void SimulatedWorld::track(const ReferenceState& reference) {
+  State& s = *state_;
+  const Eigen::Index dof = s.robot.dof();
+  if (reference.q.size() != dof || reference.qd.size() != dof || reference.qdd.size() != dof) {
+    throw UsageError("track: a reference of the wrong size");
+  }
+  for (int a = 0; a < s.model->nu; ++a) s.data->ctrl[a] = reference.q[a];
   for (int k = 0; k < s.substeps; ++k) {
     // gravity and Coriolis compensated, the held objects' weight too (the payload model), as a
-    // robot's controller does
-    for (const int dof : s.robot_dofs) s.data->qfrc_applied[dof] = s.data->qfrc_bias[dof];
+    // robot's controller does; then the reference's feed-forward
+    for (const int dof_address : s.robot_dofs)
+      s.data->qfrc_applied[dof_address] = s.data->qfrc_bias[dof_address];
     s.compensatePayloads();
+    s.feedForward(reference);
     mj_step(s.model, s.data);
   }
+  // mj_step leaves the poses of the configuration it stepped from; the readers (object poses
+  // recorded beside the configuration, the sensor frame) want those of the new one
+  mj_kinematics(s.model, s.data);
 }
 
 Eigen::VectorXd SimulatedWorld::configuration() const {

@@ -12,6 +12,7 @@
 #include "stratagem/api/pipelines.h"
 #include "stratagem/api/problem.h"
 #include "stratagem/core/error.h"
+#include "stratagem/robot/kinematics.h"
 
 namespace stratagem::execution {
 namespace {
@@ -118,6 +119,47 @@ TEST_F(ForceGraspExecution, MonitorsEveryArcConstraintWithItsMargin) {
   EXPECT_LT(descent->min_margin, 0.01);
   EXPECT_EQ(e.samples.front().t, 0.0);
   EXPECT_EQ(e.samples.front().q.size(), problem_->robot.dof());
+}
+
+/// The largest |q - q_ref| of an execution's samples before `until` (seconds).
+double trackingError(const Execution& e, double until) {
+  double worst = 0;
+  for (const ExecutedSample& s : e.samples)
+    if (s.t < until) worst = std::max(worst, (s.q - s.q_ref).cwiseAbs().maxCoeff());
+  return worst;
+}
+
+TEST_F(ForceGraspExecution, FeedForwardTracksTheFreeMotionClosely) {
+  // before the descent meets the block: free motion, where the servo alone lags by 2 v / omega
+  const double until = planned_->path.node_times.at("above_object") + 0.5;
+  ExecutionOptions servo_only;
+  servo_only.feed_forward = false;
+  const double with = trackingError(run(problem_->scene), until);
+  const double without = trackingError(run(problem_->scene, servo_only), until);
+  EXPECT_LT(with, 0.005) << "with feed-forward";
+  EXPECT_LT(with, without / 4) << "feed-forward " << with << ", servo alone " << without;
+}
+
+TEST_F(ForceGraspExecution, TheLiftedBlockStaysInItsWeld) {
+  // the block's recorded pose is that of the configuration recorded with it: it moves with
+  // the hand as welded, not one step behind
+  const Execution e = run(problem_->scene);
+  ASSERT_TRUE(e.outcome.success) << e.outcome.message;
+  const robot::RobotModel& robot = problem_->robot;
+  robot::RobotData data(robot);
+  const robot::Manipulator& hand = *robot.findManipulator("H1");
+  const double grasped = e.node_times.at("grasped");
+  std::optional<Eigen::Isometry3d> grasp;
+  double worst = 0;
+  for (const ExecutedSample& s : e.samples) {
+    if (s.t <= grasped + 0.02) continue;
+    robot::forwardKinematics(robot, data, s.q);
+    const Eigen::Isometry3d relative =
+        robot::tcpPose(robot, data, hand).inverse() * s.objects.at("Block");
+    if (!grasp) grasp = relative;
+    worst = std::max(worst, (relative.translation() - grasp->translation()).norm());
+  }
+  EXPECT_LT(worst, 1e-3) << "the block shifted in the hand by " << worst << " m";
 }
 
 TEST_F(ForceGraspExecution, BadInputIsAnInputError) {

@@ -3,7 +3,10 @@
 /// strategy graph walked as it goes (DESIGN.md "Execution").
 ///
 /// - Tracking: the controller follows q_ref(t), the plan's path at the plan's time since the
-///   current stretch began (the start, or the last replanning).
+///   current stretch began (the start, or the last replanning). With feed-forward (the
+///   default) q_ref is the monotone cubic through the plan's points (reference_trajectory.h),
+///   and its velocity and acceleration are fed forward (SimulatedWorld::track); without, it is
+///   the piecewise-linear path and the servo alone pulls to it.
 /// - Nodes: at a node's planned time it is reached (event `node`); its attaches weld the object
 ///   to the holder where it is then, if the hand touches it (`attach`; else the event says it
 ///   is not held), its detaches free it (`detach`).
@@ -48,13 +51,19 @@ struct ExecutionOptions {
   double monitor_rate_hz = 100;     ///< constraint margins sampled this often
   double sample_rate_hz = 100;      ///< samples recorded this often (the control rate at most)
   double tracking_tolerance = 0.1;  ///< rad (m): farther from q_ref than this triggers a replan
-  bool replan = true;               ///< plan again after jumps, guards and tracking loss
+  /// Track the smooth reference with velocity and inertia feed-forward; false: the
+  /// piecewise-linear path with the position servo alone (the earlier controller: executions
+  /// lag by up to about 0.1 rad at 1 rad/s).
+  bool feed_forward = true;
+  bool replan = true;  ///< plan again after jumps, guards and tracking loss
   /// Take conditional arcs and guard the arcs into their nodes; false plays the plan blindly
   /// (nodes reached at their planned times: the ablation of the conditional arcs).
   bool conditional_arcs = true;
   double replan_budget_s = 2;  ///< budget of one replanning
-  int max_replans = 5;         ///< more than this many: the execution fails
-  double settle_s = 1;         ///< the final target held after the last node
+  /// Joint acceleration limit a replanned path is timed with, rad/s^2 (as `plan`'s default).
+  double replan_acceleration = 4.0;
+  int max_replans = 5;  ///< more than this many: the execution fails
+  double settle_s = 1;  ///< the final target held after the last node
   /// How far the end node's constraints may be missed after settling and still count as held
   /// (margin >= -end_tolerance; metres, radians): plans end on region boundaries, and tracking
   /// leaves millimetres.

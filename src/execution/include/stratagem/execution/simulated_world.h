@@ -25,6 +25,7 @@
 
 #include "stratagem/constraints/domain_constraint.h"
 #include "stratagem/core/rng.h"
+#include "stratagem/execution/reference_trajectory.h"
 #include "stratagem/robot/robot_model.h"
 #include "stratagem/robot/scene.h"
 
@@ -74,8 +75,15 @@ class SimulatedWorld {
 
   /// Seconds simulated.
   double time() const;
-  /// Tracks `target` (a configuration) for one control period.
+  /// Tracks `target` (a configuration) for one control period, at rest: the servo pulls to
+  /// it and damps the joints' velocity.
   void track(const Eigen::VectorXd& target);
+  /// Tracks a moving reference for one control period with feed-forward: the servo pulls to
+  /// `reference.q`, its damping acts on the velocity error (reference.qd - qd), and the model's
+  /// inertia torque for the reference's acceleration, M(q) qdd (MuJoCo's mass matrix, armature
+  /// and the held objects' mass and inertia included), is added to the gravity, Coriolis and
+  /// payload compensation. The gains stay as soft as they are: contact meets only the servo.
+  void track(const ReferenceState& reference);
   /// The robot's configuration now (the active joints, in RobotModel order).
   Eigen::VectorXd configuration() const;
   /// The world pose of an object now.
