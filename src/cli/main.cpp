@@ -131,6 +131,14 @@ CLI::App* addCheck(CLI::App& app, CheckOptions& options) {
                   "How far a recorded object pose may be off its grasp or release, m + rad")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--collision-tolerance", options.tolerances.collision_tolerance,
+                  "How deep bodies may interpenetrate beyond an allowed contact, m")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--velocity-tolerance", options.tolerances.velocity_tolerance,
+                  "Share by which a joint may exceed its URDF velocity limit (0.01: 1 %)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   addPackagePaths(cmd, options.package_paths);
   return cmd;
 }

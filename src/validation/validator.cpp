@@ -457,9 +457,23 @@ class SampleChecker {
     if (!robot::inCollision(collision.model, collision.data, data_)) return std::nullopt;
     const robot::CollisionReport report =
         robot::checkCollisions(collision.model, collision.data, data_);
-    const auto& pair = report.colliding.front();
-    const double depth =
-        robot::penetrationDepth(collision.model, collision.data, data_, pair.a, pair.b);
+    // the first pair deeper than the tolerance (with none, the first pair)
+    const auto* deepest = &report.colliding.front();
+    double depth =
+        robot::penetrationDepth(collision.model, collision.data, data_, deepest->a, deepest->b);
+    if (options_.collision_tolerance > 0) {
+      double worst = -1;
+      for (const auto& candidate : report.colliding) {
+        const double d = robot::penetrationDepth(collision.model, collision.data, data_,
+                                                 candidate.a, candidate.b) -
+                         std::max(0.0, collision.model.allowedDepth(candidate.a, candidate.b));
+        if (d > worst) worst = d, deepest = &candidate;
+      }
+      if (worst <= options_.collision_tolerance) return std::nullopt;
+      depth =
+          robot::penetrationDepth(collision.model, collision.data, data_, deepest->a, deepest->b);
+    }
+    const auto& pair = *deepest;
     const double allowed = collision.model.allowedDepth(pair.a, pair.b);
     return Violation{
         ViolationKind::kCollision, t, "",

@@ -163,6 +163,23 @@ TEST_F(ValidatorTest, PointInTheTableIsACollision) {
   EXPECT_LE(report.violation->time, 3.0);
 }
 
+TEST_F(ValidatorTest, ACollisionToleranceForgivesAGrazeOnlyUpToItsDepth) {
+  const auto moved = intoTable(robot_, scene_, start_);
+  ASSERT_TRUE(moved.has_value());
+  trajectory_.points[3].q = *moved;
+  const auto strict = validation::validate(strategy_, robot_, scene_, trajectory_);
+  ASSERT_FALSE(strict.valid());
+  ASSERT_EQ(strict.violation->kind, ViolationKind::kCollision);
+  validation::ValidationOptions options;
+  options.collision_tolerance = 0.5;  // deeper than any step into the table
+  EXPECT_TRUE(validation::validate(strategy_, robot_, scene_, trajectory_, options).valid());
+  options.collision_tolerance = 1e-9;
+  const auto tight = validation::validate(strategy_, robot_, scene_, trajectory_, options);
+  ASSERT_FALSE(tight.valid());
+  EXPECT_EQ(tight.violation->kind, ViolationKind::kCollision);
+  EXPECT_GT(tight.violation->amount, 1e-9);
+}
+
 TEST_F(ValidatorTest, JointOverItsLimitIsInvalid) {
   trajectory_.points[3].q[4] = robot_.upperLimits()[4] + 0.05;  // left_joint_5
   const auto report = validation::validate(strategy_, robot_, scene_, trajectory_);

@@ -44,6 +44,10 @@ struct ValidationOptions {
   /// How far a joint may be beyond its position limit, rad (m): 0 for plans; an executed motion
   /// presses a joint held at its limit a little past it.
   double limit_tolerance = 0;
+  /// How deep two bodies may interpenetrate beyond what an allowed contact lets them, metres: 0
+  /// for plans (which may touch); an executed motion tracks a plan that grazes an obstacle a
+  /// few micrometres off it.
+  double collision_tolerance = 0;
   /// Record every constraint's margin at every sample (ValidationReport::margins).
   bool record_margins = false;
   /// With record_margins, sample on past the first violation, so the margins cover the whole
