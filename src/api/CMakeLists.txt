@@ -6,4 +6,4 @@ stratagem_module(api
   PUBLIC_DEPS stratagem::planning stratagem::validation stratagem::learning stratagem::demos
               stratagem::execution stratagem::viewer
               stratagem::robot stratagem::strategy stratagem::core
-  PRIVATE_DEPS fmt::fmt ${CMAKE_DL_LIBS})
+  PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
