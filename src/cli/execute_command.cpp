@@ -112,6 +112,13 @@ RegisteredCommand addExecute(CLI::App& app) {
   cmd->add_flag("!--blind", e.conditional_arcs,
                 "Ignore conditional arcs and guards: the nodes are reached at their planned times "
                 "(the ablation of sensing)");
+  cmd->add_flag("--preplan", e.preplan,
+                "Plan each conditional arc's continuation ahead from the nominal state; use it "
+                "when the state is within --preplan-tolerance of it");
+  cmd->add_option("--preplan-tolerance", e.preplan_tolerance,
+                  "Largest joint difference from the nominal state a preplanned continuation is "
+                  "used at, rad (m)")
+      ->capture_default_str();
   cmd->add_option("--replan-budget", e.replan_budget_s, "Budget of one replanning, s")
       ->capture_default_str();
   cmd->add_option("--max-force", e.max_force, "A sensed force above this stops it (failure), N")

@@ -157,6 +157,7 @@ class Run {
 
   Execution run() {
     const auto began = std::chrono::steady_clock::now();
+    if (options_.preplan && options_.conditional_arcs) preplanContinuations();
     reachNode(graph_.nodes.front().id);
     q_ref_ = stretch_.configurations.front();
     readSensors();
@@ -394,6 +395,7 @@ class Run {
       }
       reachNode(arc->to);
       if (finished_) return true;
+      if (options_.preplan && usePreplanned(id, arc->to)) return true;
       return replanFrom(arc->to,
                         off_plan ? "off the plan after the guarded arc" : "after the jump");
     }
@@ -426,7 +428,72 @@ class Run {
     if (!solved.solved()) {
       return fail(fmt::format("replanning from {} failed: {}", node, solved.message));
     }
-    startStretch(timed(rest, solved), node);
+    startStretch(timed(rest, solved, known_, replanningStart()), node);
+    return true;
+  }
+
+  /// A conditional arc's continuation planned ahead, and the nominal state it starts from.
+  struct Preplanned {
+    Eigen::VectorXd start;
+    planning::TimedPath path;
+  };
+
+  /// Plans every conditional arc's continuation from the nominal state at its source node
+  /// (ExecutionOptions::preplan). An arc whose continuation cannot be planned has none.
+  void preplanContinuations() {
+    for (const strategy::ConditionalArc& arc : graph_.conditional_arcs) {
+      const auto at = stretch_.node_times.find(arc.from);
+      if (at == stretch_.node_times.end() || preplanned_.count({arc.from, arc.to})) continue;
+      const auto began = std::chrono::steady_clock::now();
+      const robot::Scene scene = nominalKnowledge(at->second);
+      const Eigen::VectorXd start = pathAt(stretch_, at->second);
+      const StrategyGraph rest = restFrom(graph_, arc.to, at->second);
+      planning::StrategyPlanOptions plan;
+      plan.planner = options_.planner;
+      plan.parameters = options_.parameters;
+      plan.parameters.seed = options_.parameters.seed + 1000 + preplanned_.size();
+      const planning::Plan solved = planning::planStrategy(
+          robot_, scene, rest, start, plan,
+          Termination::timeBudget(options_.replan_budget_s).withCancelFlag(options_.cancel));
+      ExecutionEvent planned = eventOf("replan", arc.to);
+      planned.planning_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      planned.message = "preplanned ahead from the nominal state at " + arc.from +
+                        (solved.solved() ? "" : " (failed: " + solved.message + ")");
+      event(std::move(planned));
+      if (solved.solved()) {
+        preplanned_[{arc.from, arc.to}] = {start, timed(rest, solved, scene, start)};
+      }
+    }
+  }
+
+  /// The plan's scene with the grasps and releases of the nodes the plan reaches before
+  /// `time` (at their planned configurations).
+  robot::Scene nominalKnowledge(double time) const {
+    std::vector<std::pair<double, const strategy::Node*>> before;
+    for (const strategy::Node& n : graph_.nodes) {
+      const auto at = stretch_.node_times.find(n.id);
+      if (at != stretch_.node_times.end() && at->second < time) before.push_back({at->second, &n});
+    }
+    std::stable_sort(before.begin(), before.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    robot::Scene scene = known_;
+    for (const auto& [t, node] : before)
+      scene = planning::afterGrasps(robot_, scene, *node, pathAt(stretch_, t));
+    return scene;
+  }
+
+  /// Tracks the continuation preplanned for the arc `from` -> `to` when the simulated state is
+  /// within the tolerance of its nominal start; false (nothing done) otherwise.
+  bool usePreplanned(const std::string& from, const std::string& to) {
+    const auto found = preplanned_.find({from, to});
+    if (found == preplanned_.end()) return false;
+    const double off = (sim_.configuration() - found->second.start).cwiseAbs().maxCoeff();
+    if (off > options_.preplan_tolerance) return false;
+    ExecutionEvent used = eventOf("replan", to);
+    used.message = fmt::format("preplanned continuation (the state {:.4f} from the nominal)", off);
+    event(std::move(used));
+    startStretch(found->second.path, to);
     return true;
   }
 
@@ -434,9 +501,9 @@ class Run {
   /// options_.replan_acceleration, the node times consistent): the planner's tick timing
   /// starts and stops at full speed, which no feed-forward should follow. The tick timing
   /// when the timing cannot keep the limits.
-  planning::TimedPath timed(const StrategyGraph& rest, const planning::Plan& solved) const {
-    const planning::PlanningProblem problem(robot_, known_, rest, replanningStart(),
-                                            options_.parameters);
+  planning::TimedPath timed(const StrategyGraph& rest, const planning::Plan& solved,
+                            const robot::Scene& scene, const Eigen::VectorXd& start) const {
+    const planning::PlanningProblem problem(robot_, scene, rest, start, options_.parameters);
     planning::TimeOptions timing;
     timing.acceleration_limits = {options_.replan_acceleration};
     return planning::parameterizeTime(problem, solved, timing).path;
@@ -635,6 +702,8 @@ class Run {
   Eigen::VectorXd q_ref_;
   std::vector<Watched> watched_;
   std::vector<int> held_still_;  ///< configuration indices the last arc held still
+  /// (source, target) of a conditional arc -> its continuation planned ahead
+  std::map<std::pair<std::string, std::string>, Preplanned> preplanned_;
   Execution execution_;
   int replans_ = 0;
   bool finished_ = false;
@@ -656,6 +725,8 @@ void checkExecutionOptions(const ExecutionOptions& o) {
   if (!(o.guard_extension >= 0)) throw UsageError("execute: the guard extension must be >= 0");
   if (!(o.guard_extension_s > 0)) throw UsageError("execute: guard_extension_s must be > 0");
   if (!(o.max_force > 0)) throw UsageError("execute: the force limit must be > 0");
+  if (!(o.preplan_tolerance > 0 && std::isfinite(o.preplan_tolerance)))
+    throw UsageError("execute: the preplan tolerance must be a number > 0");
   if (!(o.replan_acceleration > 0 && std::isfinite(o.replan_acceleration)))
     throw UsageError("execute: the replanning's acceleration limit must be a number > 0");
   planning::checkParameters(o.parameters);

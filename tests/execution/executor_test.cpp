@@ -121,6 +121,36 @@ TEST_F(ForceGraspExecution, MonitorsEveryArcConstraintWithItsMargin) {
   EXPECT_EQ(e.samples.front().q.size(), problem_->robot.dof());
 }
 
+TEST_F(ForceGraspExecution, APreplannedContinuationIsUsedNearTheNominalStateOnly) {
+  ExecutionOptions options;
+  options.preplan = true;
+  const auto preplannedUse = [](const Execution& e) {
+    std::vector<ExecutionEvent> used;
+    for (const ExecutionEvent& x : eventsOf(e, "replan"))
+      if (x.message.rfind("preplanned continuation", 0) == 0) used.push_back(x);
+    return used;
+  };
+  // the world as planned: the guard ends the descent next to the nominal state
+  const Execution nominal = run(problem_->scene, options);
+  EXPECT_TRUE(nominal.outcome.success) << nominal.outcome.message;
+  const auto planned_ahead = eventsOf(nominal, "replan");
+  ASSERT_FALSE(planned_ahead.empty());
+  EXPECT_EQ(planned_ahead.front().t, 0.0);
+  const auto used = preplannedUse(nominal);
+  ASSERT_EQ(used.size(), 1u);
+  EXPECT_EQ(used.front().node, "grasp");
+  EXPECT_EQ(used.front().planning_s, 0.0);
+  EXPECT_GT(lift(nominal), 0.05);
+  // 8 mm taller: the guard stops the hand far from the nominal state; planned again
+  const Execution taller = run(blockTaller(0.008), options);
+  EXPECT_TRUE(taller.outcome.success) << taller.outcome.message;
+  EXPECT_TRUE(preplannedUse(taller).empty());
+  const auto replanned = eventsOf(taller, "replan");
+  EXPECT_TRUE(std::any_of(replanned.begin(), replanned.end(), [](const ExecutionEvent& x) {
+    return x.message == "off the plan after the guarded arc";
+  }));
+}
+
 /// The largest |q - q_ref| of an execution's samples before `until` (seconds).
 double trackingError(const Execution& e, double until) {
   double worst = 0;

@@ -18,6 +18,8 @@
 /// - Conditional arcs: at such a node each arc's condition and its target node's constraints
 ///   are evaluated on the sensed state, and the valid arc of highest priority is taken
 ///   (`conditional_arc`); none valid: the execution fails there.
+/// - Preplanning (option): each conditional arc's continuation planned ahead from the nominal
+///   state, used instead of replanning when the state is near it (ExecutionOptions::preplan).
 /// - Replanning: after a conditional arc to another node than the plan's next, after a guard,
 ///   or when the configuration leaves q_ref by more than the tolerance, the rest of the strategy
 ///   from the current node is planned again from the simulated configuration (`replan`), within
@@ -60,6 +62,18 @@ struct ExecutionOptions {
   /// (nodes reached at their planned times: the ablation of the conditional arcs).
   bool conditional_arcs = true;
   double replan_budget_s = 2;  ///< budget of one replanning
+  /// Plan each conditional arc's continuation ahead, before the execution starts: the rest of
+  /// the strategy from the arc's target, starting at the plan's configuration at the arc's
+  /// source node (the nominal state there), in the plan's scene with the grasps and releases
+  /// the plan makes before that node (event `replan` at t = 0, why "preplanned ..."). When the
+  /// arc is taken and the simulated configuration is within `preplan_tolerance` of that
+  /// nominal state, the continuation is tracked instead of planning again (event `replan`,
+  /// planning_s 0, why "preplanned continuation ..."); else the rest is planned again as
+  /// without it.
+  bool preplan = false;
+  /// rad (m): the largest joint difference from the nominal state a preplanned continuation
+  /// is used at.
+  double preplan_tolerance = 0.005;
   /// Joint acceleration limit a replanned path is timed with, rad/s^2 (as `plan`'s default).
   double replan_acceleration = 4.0;
   int max_replans = 5;  ///< more than this many: the execution fails
