@@ -215,11 +215,30 @@ std::vector<Segment> timeSegments(const Path& path, const std::vector<Tick>& eve
   return segments;
 }
 
-/// The first arc with a velocity constraint, described; empty when none.
-std::string velocityConstrainedArc(const PlanningProblem& problem) {
+/// The first step of `path` where a velocity constraint of an arc fails within the arc's
+/// span (the velocity of a step: the difference of its two points over their time apart),
+/// described; empty when every one holds.
+std::string brokenVelocityConstraint(const PlanningProblem& problem, const TimedPath& path) {
+  const robot::RobotModel& robot = problem.robot();
+  robot::RobotData data(robot);
+  constraints::ConstraintWorkspace workspace(robot);
   for (std::size_t k = 0; k < problem.arcCount(); ++k) {
-    for (const auto& c : problem.arc(k).constraints) {
-      if (c.quantity() == Quantity::kVelocity) return problem.arc(k).describe;
+    const ArcModel& arc = problem.arc(k);
+    if (!arc.measures_motion) continue;
+    const double from = path.node_times.at(problem.originalNode(arc.from));
+    const double to = path.node_times.at(problem.originalNode(arc.to));
+    for (std::size_t i = 1; i < path.times.size(); ++i) {
+      const double dt = path.times[i] - path.times[i - 1];
+      if (path.times[i - 1] < from - 1e-9 || path.times[i] > to + 1e-9 || !(dt > 0)) continue;
+      robot::forwardKinematics(robot, data, path.configurations[i]);
+      const constraints::EvaluationContext context{&path.configurations[i - 1], dt, {}};
+      for (const auto& c : arc.constraints) {
+        if (c.quantity() != Quantity::kVelocity) continue;
+        Eigen::VectorXd value(c.dimension()), error(c.errorDimension());
+        if (!c.evaluate(robot, data, context, workspace, value, error)) {
+          return arc.describe + " at t = " + std::to_string(path.times[i]) + " s";
+        }
+      }
     }
   }
   return {};
@@ -317,10 +336,6 @@ TimeParameterization parameterizeTime(const PlanningProblem& problem, const Plan
   }
   checkOptions(options);
   const Limits limits = limitsOf(problem.robot(), options);
-  if (const std::string arc = velocityConstrainedArc(problem); !arc.empty()) {
-    return tickTiming(
-        solved, "re-timing would change the speeds a velocity constraint bounds (" + arc + ")");
-  }
   const std::vector<Tick> ticks = variableTicks(problem, solved, "parameterizeTime");
   const std::vector<Tick> events = eventTicks(ticks);
   const std::vector<Segment> segments = timeSegments(solved.configurations, events, limits);
@@ -338,9 +353,12 @@ TimeParameterization parameterizeTime(const PlanningProblem& problem, const Plan
     return tickTiming(solved, "the event timing stayed undecided within " +
                                   std::to_string(options.search_node_cap) + " search nodes");
   }
-  return {emitPath(problem, solved, events, segments, result.assignment, options.time_quantum),
-          true,
-          {}};
+  TimedPath timed =
+      emitPath(problem, solved, events, segments, result.assignment, options.time_quantum);
+  if (const std::string broken = brokenVelocityConstraint(problem, timed); !broken.empty()) {
+    return tickTiming(solved, "re-timing breaks a velocity constraint (" + broken + ")");
+  }
+  return {std::move(timed), true, {}};
 }
 
 }  // namespace stratagem::planning

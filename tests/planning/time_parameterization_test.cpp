@@ -129,16 +129,32 @@ TEST_F(TimeParamTest, KeepsTheTickTimingWhenAnUpperBoundIsTooTight) {
   EXPECT_TRUE(test::passesValidator(timed.path, data_));
 }
 
-TEST(TimeParamVelocityTest, KeepsTheTickTimingUnderAVelocityConstraint) {
+TEST(TimeParamVelocityTest, RetimesUnderAVelocityConstraintWhileItHolds) {
   const PlanningData data("tests/data/planning/post_velocity.yaml");
   const PlanningProblem problem(data.robot, data.scene, data.expanded, data.start, {});
   const auto& h1 = *data.robot.findGroup("H1");
   const Plan plan =
       test::provenPlan(problem, test::zigZag(data.start, h1[1], h1[5], 0.005, 20, 10));
   ASSERT_TRUE(plan.solved());
+  // at 4 rad/s^2 the zig-zag never gets the Bottle to 1 m/s: re-timed, and still valid
   const TimeParameterization timed = parameterizeTime(problem, plan);
+  EXPECT_TRUE(timed.within_acceleration_limits) << timed.message;
+  EXPECT_NE(timed.path.times, toTimedPath(plan).times);
+  EXPECT_TRUE(test::passesValidator(timed.path, data));
+}
+
+TEST(TimeParamVelocityTest, KeepsTheTickTimingWhenRetimingBreaksAVelocityConstraint) {
+  const PlanningData data("tests/data/planning/post_velocity.yaml");
+  const PlanningProblem problem(data.robot, data.scene, data.expanded, data.start, {});
+  const auto& h1 = *data.robot.findGroup("H1");
+  const Plan plan =
+      test::provenPlan(problem, test::zigZag(data.start, h1[1], h1[5], 0.005, 20, 10));
+  ASSERT_TRUE(plan.solved());
+  TimeOptions fast;  // the joints at their velocity limits at once: the Bottle beyond 1 m/s
+  fast.acceleration_limits = {1e5};
+  const TimeParameterization timed = parameterizeTime(problem, plan, fast);
   EXPECT_FALSE(timed.within_acceleration_limits);
-  EXPECT_NE(timed.message.find("velocity"), std::string::npos) << timed.message;
+  EXPECT_NE(timed.message.find("breaks a velocity constraint"), std::string::npos) << timed.message;
   EXPECT_EQ(timed.path.times, toTimedPath(plan).times);
 }
 

@@ -1,5 +1,5 @@
 # Post-processing test (time parameterisation): post_hold.yaml with a bound on the Bottle's speed
-# on the first arc (at most 1 m/s), which re-timing would change: the tick timing is kept.
+# on the first arc (at most 1 m/s): re-timed when the timed path keeps it, else the tick timing.
 # Units: metres, seconds, degrees.
 strategy: post_velocity
 robot: ../../../data/robots/bimanual_lwr.yaml

@@ -16,7 +16,8 @@
 /// interval contains a hold covered the event tick in the plan, and the hold repeats that tick's
 /// configuration: its domain constraints hold there, and no joint moves (held-still joints
 /// included). Velocity constraints are the exception: re-timing changes the speeds they bound,
-/// so a plan with one keeps the tick timing.
+/// so the timed path is checked against them (each step's velocity over its span) and a plan
+/// whose re-timing breaks one keeps the tick timing.
 
 #include <cstdint>
 #include <string>
@@ -57,7 +58,8 @@ struct TimeParameterization {
 /// differences: (q_(k+1) - q_k) / (t_(k+1) - t_k) per segment, and the change of that between
 /// two segments over half their summed duration (the robot at rest before the first point
 /// and after the last). When the temporal problem has no solution (an upper bound too tight
-/// for the limits) or stays undecided, or an arc bounds a velocity, returns toTimedPath(solved)
+/// for the limits) or stays undecided, or the timed path breaks a velocity constraint, returns
+/// toTimedPath(solved)
 /// with within_acceleration_limits false and the reason. Pre-condition: solved.solved() for
 /// `problem` (UsageError otherwise, and for options out of range).
 TimeParameterization parameterizeTime(const PlanningProblem& problem, const Plan& solved,
