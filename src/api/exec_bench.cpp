@@ -102,6 +102,7 @@ std::optional<validation::Trajectory> planRun(const Problem& problem, std::uint6
   PlanRequest request;
   request.parameters.seed = seed;
   request.budget_s = options.plan_budget_s;
+  request.acceleration = options.plan_acceleration;
   request.cancel = options.cancel;
   const PlannedStrategy planned = planStrategy(problem, request);
   if (!planned.solved()) return std::nullopt;
@@ -204,6 +205,8 @@ void checkExecBenchOptions(const ExecBenchOptions& options) {
   if (options.runs < 1) throw UsageError("exec-bench: --runs must be at least 1");
   if (!(options.plan_budget_s > 0 && std::isfinite(options.plan_budget_s)))
     throw UsageError("exec-bench: the planning budget must be a number of seconds > 0");
+  if (!(options.plan_acceleration > 0 && std::isfinite(options.plan_acceleration)))
+    throw UsageError("exec-bench: the acceleration limit must be a number > 0");
   if (!(options.tolerance >= 0 && std::isfinite(options.tolerance)))
     throw UsageError("exec-bench: the tolerance must be a number >= 0");
   if (!(options.velocity_tolerance >= 0 && std::isfinite(options.velocity_tolerance)))
@@ -246,10 +249,12 @@ std::string execBenchJson(const std::vector<ExecExperimentResult>& results,
   const nlohmann::json out = {{"format", "stratagem.exec-bench/1"},
                               {"first_seed", options.first_seed},
                               {"plan_budget_s", options.plan_budget_s},
+                              {"plan_acceleration", options.plan_acceleration},
                               {"tolerance", options.tolerance},
                               {"velocity_tolerance", options.velocity_tolerance},
                               {"collision_tolerance", options.collision_tolerance},
                               {"feed_forward", options.execution.feed_forward},
+                              {"preplan", options.execution.preplan},
                               {"experiments", experiments}};
   return out.dump(1) + "\n";
 }

@@ -106,6 +106,9 @@ RegisteredCommand addExecBench(CLI::App& app) {
   cmd->add_option("--budget", b.plan_budget_s, "Planning budget per plan, seconds")
       ->check(budgetSeconds())
       ->capture_default_str();
+  cmd->add_option("--acceleration", b.plan_acceleration,
+                  "Joint acceleration limit the plans are timed with, rad/s^2 (as plan's)")
+      ->capture_default_str();
   cmd->add_option("--tolerance", b.tolerance, "Tolerance of the executed motion's check (rad, m)")
       ->capture_default_str();
   cmd->add_option("--velocity-tolerance", b.velocity_tolerance,
@@ -117,6 +120,8 @@ RegisteredCommand addExecBench(CLI::App& app) {
   cmd->add_flag("!--no-feed-forward", b.execution.feed_forward,
                 "Track the piecewise-linear plan with the position servo alone (the earlier "
                 "controller)");
+  cmd->add_flag("--preplan", b.execution.preplan,
+                "Plan each conditional arc's continuation ahead (as execute --preplan)");
   cmd->add_option("--json", options->json, "Write the results as JSON");
   return {cmd, [options] { return runExecBench(*options); }};
 }

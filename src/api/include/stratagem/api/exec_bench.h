@@ -42,6 +42,7 @@ struct ExecBenchOptions {
   int runs = 20;                 ///< runs per experiment (>= 1)
   std::uint64_t first_seed = 1;  ///< run k uses seed first_seed + k
   double plan_budget_s = 20;     ///< planning budget of one plan, seconds
+  double plan_acceleration = 4;  ///< joint acceleration limit the plans are timed with, rad/s^2
   /// The executed-motion tolerance of the check: constraints, held-still joints, object poses
   /// and joint limits alike (rad, m); velocity limits keep the validator's own 1e-6.
   double tolerance = 0.01;
