@@ -105,10 +105,20 @@ RegisteredCommand addExecute(CLI::App& app) {
   cmd->add_option("--tracking-tolerance", e.tracking_tolerance,
                   "Farther from the plan than this (rad, m) triggers a replanning")
       ->capture_default_str();
+  cmd->add_flag("!--no-feed-forward", e.feed_forward,
+                "Track the piecewise-linear path with the position servo alone (no smooth "
+                "reference, no velocity or inertia feed-forward: the earlier controller)");
   cmd->add_flag("!--no-replan", e.replan, "Never plan again (play the plan as it is)");
   cmd->add_flag("!--blind", e.conditional_arcs,
                 "Ignore conditional arcs and guards: the nodes are reached at their planned times "
                 "(the ablation of sensing)");
+  cmd->add_flag("--preplan", e.preplan,
+                "Plan each conditional arc's continuation ahead from the nominal state; use it "
+                "when the state is within --preplan-tolerance of it");
+  cmd->add_option("--preplan-tolerance", e.preplan_tolerance,
+                  "Largest joint difference from the nominal state a preplanned continuation is "
+                  "used at, rad (m)")
+      ->capture_default_str();
   cmd->add_option("--replan-budget", e.replan_budget_s, "Budget of one replanning, s")
       ->capture_default_str();
   cmd->add_option("--max-force", e.max_force, "A sensed force above this stops it (failure), N")

@@ -12,6 +12,7 @@
 #include "stratagem/core/error.h"
 #include "stratagem/core/termination.h"
 #include "stratagem/planning/planning_problem.h"
+#include "stratagem/planning/time_parameterization.h"
 #include "stratagem/robot/kinematics.h"
 
 namespace stratagem::execution {
@@ -147,7 +148,8 @@ class Run {
              options.sim),
         moving_(movingObjects(plan_scene, graph)),
         data_(robot),
-        workspace_(robot) {
+        workspace_(robot),
+        reference_(robot.dof()) {
     execution_.joint_names = robot.jointNames();
     startStretch(plan, graph.nodes.front().id);
     watch();
@@ -155,6 +157,7 @@ class Run {
 
   Execution run() {
     const auto began = std::chrono::steady_clock::now();
+    if (options_.preplan && options_.conditional_arcs) preplanContinuations();
     reachNode(graph_.nodes.front().id);
     q_ref_ = stretch_.configurations.front();
     readSensors();
@@ -172,8 +175,7 @@ class Run {
         fail(fmt::format("not at the end after {:.1f} s", limit));
         break;
       }
-      q_ref_ = reference(sim_.time() + control - stretch_start_);
-      sim_.track(q_ref_);
+      step(control);
       readSensors();
       if (!forcesWithinLimit()) break;
       const double t = sim_.time();
@@ -189,9 +191,24 @@ class Run {
   }
 
  private:
+  /// One control period. With feed-forward the servo and feed-forward take the reference of
+  /// now (the forces of a step act from now; the step's end state is then where the reference
+  /// is at its end); without, the target is the path at the period's end, as before. q_ref_ is
+  /// the reference at the period's end, what the state reached is compared with.
+  void step(double control) {
+    const double now = sim_.time() - stretch_start_;
+    reference(options_.feed_forward ? now : now + control, reference_);
+    sim_.track(reference_);
+    if (options_.feed_forward) {
+      reference(now + control, reference_);
+    }
+    q_ref_ = reference_.q;
+  }
+
   /// Tracks `path` from now on; its nodes after `from` are pending.
   void startStretch(const planning::TimedPath& path, const std::string& from) {
     stretch_ = path;
+    if (options_.feed_forward) smooth_ = ReferenceTrajectory(path);
     stretch_start_ = sim_.time();
     pending_.clear();
     for (const auto& [id, time] : path.node_times)
@@ -202,19 +219,32 @@ class Run {
   /// The target at stretch time tau: the path, or beyond the planned end of a guarded arc
   /// whose guard has not held yet, on along the arc's direction (a guarded move goes on until
   /// its condition holds), for at most guard_extension of the arc's joint travel.
-  Eigen::VectorXd reference(double tau) const {
+  /// Written into `out` with its velocity and acceleration: the smooth reference with
+  /// feed-forward, else the piecewise-linear path at rest (no allocation on the path).
+  void reference(double tau, ReferenceState& out) const {
     if (pending_.empty() || tau <= pending_.front().first ||
         !guardedNode(pending_.front().second)) {
-      return pathAt(stretch_, tau);
+      if (options_.feed_forward) return smooth_.evaluate(tau, out);
+      out.q = pathAt(stretch_, tau);
+      out.qd.setZero();
+      out.qdd.setZero();
+      return;
     }
     const double end = pending_.front().first;
     const double begin = arcBegin();
     const Eigen::VectorXd to = pathAt(stretch_, end);
     const Eigen::VectorXd travel = to - pathAt(stretch_, begin);
-    if (!(end > begin) || travel.norm() == 0) return to;
-    const double share =
-        options_.guard_extension * std::min(1.0, (tau - end) / options_.guard_extension_s);
-    return to + share * travel;
+    out.qd.setZero();
+    out.qdd.setZero();
+    if (!(end > begin) || travel.norm() == 0) {
+      out.q = to;
+      return;
+    }
+    const double ramp = (tau - end) / options_.guard_extension_s;
+    out.q = to + options_.guard_extension * std::min(1.0, ramp) * travel;
+    if (options_.feed_forward && ramp < 1) {
+      out.qd = (options_.guard_extension / options_.guard_extension_s) * travel;
+    }
   }
 
   /// The stretch time the arc into the next pending node began: the last node reached.
@@ -365,6 +395,7 @@ class Run {
       }
       reachNode(arc->to);
       if (finished_) return true;
+      if (options_.preplan && usePreplanned(id, arc->to)) return true;
       return replanFrom(arc->to,
                         off_plan ? "off the plan after the guarded arc" : "after the jump");
     }
@@ -397,8 +428,85 @@ class Run {
     if (!solved.solved()) {
       return fail(fmt::format("replanning from {} failed: {}", node, solved.message));
     }
-    startStretch(planning::toTimedPath(solved), node);
+    startStretch(timed(rest, solved, known_, replanningStart()), node);
     return true;
+  }
+
+  /// A conditional arc's continuation planned ahead, and the nominal state it starts from.
+  struct Preplanned {
+    Eigen::VectorXd start;
+    planning::TimedPath path;
+  };
+
+  /// Plans every conditional arc's continuation from the nominal state at its source node
+  /// (ExecutionOptions::preplan). An arc whose continuation cannot be planned has none.
+  void preplanContinuations() {
+    for (const strategy::ConditionalArc& arc : graph_.conditional_arcs) {
+      const auto at = stretch_.node_times.find(arc.from);
+      if (at == stretch_.node_times.end() || preplanned_.count({arc.from, arc.to})) continue;
+      const auto began = std::chrono::steady_clock::now();
+      const robot::Scene scene = nominalKnowledge(at->second);
+      const Eigen::VectorXd start = pathAt(stretch_, at->second);
+      const StrategyGraph rest = restFrom(graph_, arc.to, at->second);
+      planning::StrategyPlanOptions plan;
+      plan.planner = options_.planner;
+      plan.parameters = options_.parameters;
+      plan.parameters.seed = options_.parameters.seed + 1000 + preplanned_.size();
+      const planning::Plan solved = planning::planStrategy(
+          robot_, scene, rest, start, plan,
+          Termination::timeBudget(options_.replan_budget_s).withCancelFlag(options_.cancel));
+      ExecutionEvent planned = eventOf("replan", arc.to);
+      planned.planning_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      planned.message = "preplanned ahead from the nominal state at " + arc.from +
+                        (solved.solved() ? "" : " (failed: " + solved.message + ")");
+      event(std::move(planned));
+      if (solved.solved()) {
+        preplanned_[{arc.from, arc.to}] = {start, timed(rest, solved, scene, start)};
+      }
+    }
+  }
+
+  /// The plan's scene with the grasps and releases of the nodes the plan reaches before
+  /// `time` (at their planned configurations).
+  robot::Scene nominalKnowledge(double time) const {
+    std::vector<std::pair<double, const strategy::Node*>> before;
+    for (const strategy::Node& n : graph_.nodes) {
+      const auto at = stretch_.node_times.find(n.id);
+      if (at != stretch_.node_times.end() && at->second < time) before.push_back({at->second, &n});
+    }
+    std::stable_sort(before.begin(), before.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    robot::Scene scene = known_;
+    for (const auto& [t, node] : before)
+      scene = planning::afterGrasps(robot_, scene, *node, pathAt(stretch_, t));
+    return scene;
+  }
+
+  /// Tracks the continuation preplanned for the arc `from` -> `to` when the simulated state is
+  /// within the tolerance of its nominal start; false (nothing done) otherwise.
+  bool usePreplanned(const std::string& from, const std::string& to) {
+    const auto found = preplanned_.find({from, to});
+    if (found == preplanned_.end()) return false;
+    const double off = (sim_.configuration() - found->second.start).cwiseAbs().maxCoeff();
+    if (off > options_.preplan_tolerance) return false;
+    ExecutionEvent used = eventOf("replan", to);
+    used.message = fmt::format("preplanned continuation (the state {:.4f} from the nominal)", off);
+    event(std::move(used));
+    startStretch(found->second.path, to);
+    return true;
+  }
+
+  /// The replanned path timed as `plan` times a plan (within the velocity limits and
+  /// options_.replan_acceleration, the node times consistent): the planner's tick timing
+  /// starts and stops at full speed, which no feed-forward should follow. The tick timing
+  /// when the timing cannot keep the limits.
+  planning::TimedPath timed(const StrategyGraph& rest, const planning::Plan& solved,
+                            const robot::Scene& scene, const Eigen::VectorXd& start) const {
+    const planning::PlanningProblem problem(robot_, scene, rest, start, options_.parameters);
+    planning::TimeOptions timing;
+    timing.acceleration_limits = {options_.replan_acceleration};
+    return planning::parameterizeTime(problem, solved, timing).path;
   }
 
   /// The configuration indices the arc from `from` to `to` holds still (outside its `moving`
@@ -586,12 +694,16 @@ class Run {
   constraints::ConstraintWorkspace workspace_;
   std::vector<Wrench> readings_;
   planning::TimedPath stretch_;
+  ReferenceTrajectory smooth_;  ///< through stretch_ (with feed-forward)
+  ReferenceState reference_;    ///< the reference of this control period
   double stretch_start_ = 0;
   std::vector<std::pair<double, std::string>> pending_;  ///< (stretch time, node), earliest first
   std::string current_;
   Eigen::VectorXd q_ref_;
   std::vector<Watched> watched_;
   std::vector<int> held_still_;  ///< configuration indices the last arc held still
+  /// (source, target) of a conditional arc -> its continuation planned ahead
+  std::map<std::pair<std::string, std::string>, Preplanned> preplanned_;
   Execution execution_;
   int replans_ = 0;
   bool finished_ = false;
@@ -613,6 +725,10 @@ void checkExecutionOptions(const ExecutionOptions& o) {
   if (!(o.guard_extension >= 0)) throw UsageError("execute: the guard extension must be >= 0");
   if (!(o.guard_extension_s > 0)) throw UsageError("execute: guard_extension_s must be > 0");
   if (!(o.max_force > 0)) throw UsageError("execute: the force limit must be > 0");
+  if (!(o.preplan_tolerance > 0 && std::isfinite(o.preplan_tolerance)))
+    throw UsageError("execute: the preplan tolerance must be a number > 0");
+  if (!(o.replan_acceleration > 0 && std::isfinite(o.replan_acceleration)))
+    throw UsageError("execute: the replanning's acceleration limit must be a number > 0");
   planning::checkParameters(o.parameters);
 }
 

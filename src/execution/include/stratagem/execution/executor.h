@@ -3,7 +3,10 @@
 /// strategy graph walked as it goes (DESIGN.md "Execution").
 ///
 /// - Tracking: the controller follows q_ref(t), the plan's path at the plan's time since the
-///   current stretch began (the start, or the last replanning).
+///   current stretch began (the start, or the last replanning). With feed-forward (the
+///   default) q_ref is the monotone cubic through the plan's points (reference_trajectory.h),
+///   and its velocity and acceleration are fed forward (SimulatedWorld::track); without, it is
+///   the piecewise-linear path and the servo alone pulls to it.
 /// - Nodes: at a node's planned time it is reached (event `node`); its attaches weld the object
 ///   to the holder where it is then, if the hand touches it (`attach`; else the event says it
 ///   is not held), its detaches free it (`detach`).
@@ -15,6 +18,8 @@
 /// - Conditional arcs: at such a node each arc's condition and its target node's constraints
 ///   are evaluated on the sensed state, and the valid arc of highest priority is taken
 ///   (`conditional_arc`); none valid: the execution fails there.
+/// - Preplanning (option): each conditional arc's continuation planned ahead from the nominal
+///   state, used instead of replanning when the state is near it (ExecutionOptions::preplan).
 /// - Replanning: after a conditional arc to another node than the plan's next, after a guard,
 ///   or when the configuration leaves q_ref by more than the tolerance, the rest of the strategy
 ///   from the current node is planned again from the simulated configuration (`replan`), within
@@ -48,13 +53,31 @@ struct ExecutionOptions {
   double monitor_rate_hz = 100;     ///< constraint margins sampled this often
   double sample_rate_hz = 100;      ///< samples recorded this often (the control rate at most)
   double tracking_tolerance = 0.1;  ///< rad (m): farther from q_ref than this triggers a replan
-  bool replan = true;               ///< plan again after jumps, guards and tracking loss
+  /// Track the smooth reference with velocity and inertia feed-forward; false: the
+  /// piecewise-linear path with the position servo alone (the earlier controller: executions
+  /// lag by up to about 0.1 rad at 1 rad/s).
+  bool feed_forward = true;
+  bool replan = true;  ///< plan again after jumps, guards and tracking loss
   /// Take conditional arcs and guard the arcs into their nodes; false plays the plan blindly
   /// (nodes reached at their planned times: the ablation of the conditional arcs).
   bool conditional_arcs = true;
   double replan_budget_s = 2;  ///< budget of one replanning
-  int max_replans = 5;         ///< more than this many: the execution fails
-  double settle_s = 1;         ///< the final target held after the last node
+  /// Plan each conditional arc's continuation ahead, before the execution starts: the rest of
+  /// the strategy from the arc's target, starting at the plan's configuration at the arc's
+  /// source node (the nominal state there), in the plan's scene with the grasps and releases
+  /// the plan makes before that node (event `replan` at t = 0, why "preplanned ..."). When the
+  /// arc is taken and the simulated configuration is within `preplan_tolerance` of that
+  /// nominal state, the continuation is tracked instead of planning again (event `replan`,
+  /// planning_s 0, why "preplanned continuation ..."); else the rest is planned again as
+  /// without it.
+  bool preplan = false;
+  /// rad (m): the largest joint difference from the nominal state a preplanned continuation
+  /// is used at.
+  double preplan_tolerance = 0.005;
+  /// Joint acceleration limit a replanned path is timed with, rad/s^2 (as `plan`'s default).
+  double replan_acceleration = 4.0;
+  int max_replans = 5;  ///< more than this many: the execution fails
+  double settle_s = 1;  ///< the final target held after the last node
   /// How far the end node's constraints may be missed after settling and still count as held
   /// (margin >= -end_tolerance; metres, radians): plans end on region boundaries, and tracking
   /// leaves millimetres.
