@@ -230,6 +230,11 @@ RegisteredCommand addLearnEval(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--budget", e.budget_s, "Planning budget per new scene, seconds")
       ->capture_default_str();
+  cmd->add_option("--plan-margin", e.plan_margin,
+                  "Plan the learned strategy with this region margin, as demo-gen's "
+                  "--region-margin (plans keep clear of the learned bounds); 0: as learned")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.499));
   cmd->add_option("--demo-budget", e.generator.budget_s,
                   "Planning budget per demonstration attempt, seconds")
       ->capture_default_str();

@@ -11,6 +11,7 @@
 #include "stratagem/core/error.h"
 #include "stratagem/core/rng.h"
 #include "stratagem/demos/placement.h"
+#include "stratagem/demos/region_margin.h"
 #include "stratagem/learning/alignment.h"
 #include "stratagem/learning/smoothing.h"
 #include "stratagem/planning/strategy_planner.h"
@@ -253,6 +254,8 @@ validation::Trajectory asTrueTrajectory(const planning::Plan& plan,
 void scorePlanning(const Context& context, const std::vector<robot::Scene>& scenes,
                    LearnEvalRow& row) {
   const bool checkable = !row.node_map.empty();
+  const strategy::StrategyGraph planned =
+      withRegionMargin(row.learned, context.options.plan_margin);
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     context.report("planning", row.train, static_cast<int>(s), static_cast<int>(scenes.size()));
     ++row.scenes;
@@ -264,7 +267,7 @@ void scorePlanning(const Context& context, const std::vector<robot::Scene>& scen
     planning::Plan plan;
     try {
       plan = planning::planStrategy(
-          context.robot, scenes[s], row.learned, start, plan_options,
+          context.robot, scenes[s], planned, start, plan_options,
           Termination::timeBudget(context.options.budget_s).withCancelFlag(context.options.cancel));
     } catch (const InputError& e) {
       if (row.plan_note.empty()) row.plan_note = e.what();
@@ -407,6 +410,8 @@ void checkLearnEvalOptions(const LearnEvalOptions& options) {
   if (!(options.budget_s > 0)) throw UsageError("learn-eval: budget_s must be > 0");
   if (!(options.keyframe_margin_s > 0))
     throw UsageError("learn-eval: keyframe_margin_s must be > 0");
+  if (!(options.plan_margin >= 0 && options.plan_margin < 0.5))
+    throw UsageError("learn-eval: plan_margin must lie in [0, 0.5)");
   if (!(options.scene_jitter_m >= 0) || !(options.scene_yaw_deg >= 0))
     throw UsageError("learn-eval: scene_jitter_m and scene_yaw_deg must be >= 0");
   if (options.overlap.samples <= 0) throw UsageError("learn-eval: overlap samples must be > 0");

@@ -39,7 +39,7 @@ TEST(LearnEvalCliTest, ScoresEachTrainingCountInATableAndJson) {
   const std::filesystem::path json = dir.path() / "eval.json";
   const RunResult run = runStratagem("learn-eval '" + kSequential +
                                      "' --train 1 --held-out 1 --scenes 1 --budget 5 --seed 3 "
-                                     "--iou-samples 2000 --segmenter '" +
+                                     "--plan-margin 0.15 --iou-samples 2000 --segmenter '" +
                                      model.string() + "' --json '" + json.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_NE(run.out.find("learn-eval sequential: 2 demonstrations generated"), std::string::npos)
@@ -67,6 +67,9 @@ TEST(LearnEvalCliTest, ScoresEachTrainingCountInATableAndJson) {
   EXPECT_EQ(outcome == "satisfies the true strategy", row["planning"]["satisfied"] == 1) << outcome;
   EXPECT_NE(run.out.find("n = 1, scene 1: " + outcome), std::string::npos) << run.out;
   EXPECT_GT(row["learning_s"].get<double>(), 0.0);
+  // The learned strategy, as `learn` writes it.
+  EXPECT_EQ(row["learned_strategy"].get<std::string>().rfind("strategy: ", 0), 0u)
+      << row["learned_strategy"];
 }
 
 TEST(LearnEvalCliTest, TrueKeyframesBypassTheSegmenter) {
@@ -196,6 +199,9 @@ TEST(LearnEvalCliTest, BadInputExitsTwo) {
   const RunResult both = runStratagem("learn-eval '" + kSequential + "' --seed 1 --seeds 2,3");
   EXPECT_EQ(both.exit_code, 2) << both.err;
   EXPECT_NE(both.err.find("--seed or --seeds"), std::string::npos) << both.err;
+  const RunResult margin = runStratagem("learn-eval '" + kSequential + "' --plan-margin 0.5");
+  EXPECT_EQ(margin.exit_code, 2) << margin.err;
+  EXPECT_NE(margin.err.find("--plan-margin"), std::string::npos) << margin.err;
   const RunResult allow = runStratagem("learn-eval '" + kSequential + "' --allow-samples 0");
   EXPECT_EQ(allow.exit_code, 2) << allow.err;
 }

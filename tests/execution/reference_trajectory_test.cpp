@@ -43,8 +43,12 @@ TEST(ReferenceTrajectory, NeverOvershootsAndKeepsHoldsExactly) {
     reference.evaluate(t, at);
     EXPECT_GE(at.q[0], -1e-12) << t;
     EXPECT_LE(at.q[0], 0.12 + 1e-12) << t;
-    if (t >= 0.3 && t <= 0.9) EXPECT_DOUBLE_EQ(at.q[0], 0.12) << "the hold, at " << t;
-    if (t <= 0.9) EXPECT_DOUBLE_EQ(at.q[1], 0.3) << "held still, at " << t;
+    if (t >= 0.3 && t <= 0.9) {
+      EXPECT_DOUBLE_EQ(at.q[0], 0.12) << "the hold, at " << t;
+    }
+    if (t <= 0.9) {
+      EXPECT_DOUBLE_EQ(at.q[1], 0.3) << "held still, at " << t;
+    }
   }
 }
 

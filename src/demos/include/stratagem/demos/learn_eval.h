@@ -78,6 +78,10 @@ struct LearnEvalOptions {
   /// Learn from the true keyframes instead of the segmenter's alignment, for the training and
   /// the held-out demonstrations alike: the figures then measure constraint learning alone.
   bool true_keyframes = false;
+  /// The learned strategy is planned with this region margin (withRegionMargin, in [0, 0.5)):
+  /// plans keep clear of the learned bounds, which are estimates, as a person's keep clear of
+  /// the true ones. 0 plans the learned strategy as learned.
+  double plan_margin = 0;
   std::string planner = "tdcsp-birrt";     ///< planner of the new scenes
   planning::PlannerParameters parameters;  ///< its parameters (the seed varies per scene)
   /// Stops the evaluation once true (demonstrations and plans are abandoned; may be null; must
