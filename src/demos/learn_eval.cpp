@@ -250,35 +250,6 @@ validation::Trajectory asTrueTrajectory(const planning::Plan& plan,
   return trajectory;
 }
 
-/// Whether a constraint bounds a direction (an axis cone).
-bool isDirectionBound(const strategy::DomainConstraint& c) {
-  return c.quantity == Quantity::kAxisX || c.quantity == Quantity::kAxisY ||
-         c.quantity == Quantity::kAxisZ;
-}
-
-/// `narrowed`'s constraints, with the direction bounds and, on an arc from the start node,
-/// every constraint as learned.
-void keepAsLearned(std::vector<strategy::DomainConstraint>& narrowed,
-                   const std::vector<strategy::DomainConstraint>& learned, bool from_start) {
-  for (std::size_t c = 0; c < learned.size(); ++c)
-    if (from_start || isDirectionBound(learned[c])) narrowed[c] = learned[c];
-}
-
-/// The learned strategy narrowed by the plan margin (withRegionMargin) in its positions,
-/// orientation boxes, joints and durations. Kept as learned: the constraints of the arcs from
-/// the start node (the start, where the robot stands, holds them only as learned: a cup held
-/// 8.5 degrees from upright is outside a narrowed 8-degree cap), and every axis cone (a node's
-/// tilt ring near its arc's cap would no longer meet the narrowed cap).
-strategy::StrategyGraph plannedStrategy(const strategy::StrategyGraph& learned, double margin) {
-  strategy::StrategyGraph planned = withRegionMargin(learned, margin);
-  for (std::size_t n = 0; n < learned.nodes.size(); ++n)
-    keepAsLearned(planned.nodes[n].constraints, learned.nodes[n].constraints, false);
-  for (std::size_t a = 0; a < learned.arcs.size(); ++a)
-    keepAsLearned(planned.arcs[a].constraints, learned.arcs[a].constraints,
-                  learned.arcs[a].from == learned.nodes.front().id);
-  return planned;
-}
-
 /// Plans the learned strategy in every new scene and checks the plans against the truth.
 void scorePlanning(const Context& context, const std::vector<robot::Scene>& scenes,
                    LearnEvalRow& row) {
@@ -377,7 +348,31 @@ std::vector<robot::Scene> newScenes(const strategy::StrategyGraph& truth,
   return scenes;
 }
 
+/// Whether a constraint bounds a direction (an axis cone).
+bool isDirectionBound(const strategy::DomainConstraint& c) {
+  return c.quantity == Quantity::kAxisX || c.quantity == Quantity::kAxisY ||
+         c.quantity == Quantity::kAxisZ;
+}
+
+/// `narrowed`'s constraints, with the direction bounds and, on an arc from the start node,
+/// every constraint as learned.
+void keepAsLearned(std::vector<strategy::DomainConstraint>& narrowed,
+                   const std::vector<strategy::DomainConstraint>& learned, bool from_start) {
+  for (std::size_t c = 0; c < learned.size(); ++c)
+    if (from_start || isDirectionBound(learned[c])) narrowed[c] = learned[c];
+}
+
 }  // namespace
+
+strategy::StrategyGraph plannedStrategy(const strategy::StrategyGraph& learned, double margin) {
+  strategy::StrategyGraph planned = withRegionMargin(learned, margin);
+  for (std::size_t n = 0; n < learned.nodes.size(); ++n)
+    keepAsLearned(planned.nodes[n].constraints, learned.nodes[n].constraints, false);
+  for (std::size_t a = 0; a < learned.arcs.size(); ++a)
+    keepAsLearned(planned.arcs[a].constraints, learned.arcs[a].constraints,
+                  learned.arcs[a].from == learned.nodes.front().id);
+  return planned;
+}
 
 std::vector<bool> mayShare(const strategy::StrategyGraph& truth) {
   std::vector<bool> share(truth.nodes.size(), false);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "stratagem/core/error.h"
 #include "stratagem/strategy/strategy_io.h"
 
 namespace stratagem::demos {
@@ -33,6 +34,39 @@ TEST(NodeMapTest, MapsByOrderOrByTimeOverAnExtraNode) {
   // An extra learned node at 0.4 s is passed over.
   EXPECT_EQ(nodeMap(5, share, truth_times, {0, 0.4, 1.05, 2.1, 3}), (std::vector<int>{0, 2, 3, 4}));
   EXPECT_TRUE(nodeMap(5, share, truth_times, {0, 1, 3}).empty());  // times do not fit
+}
+
+TEST(PlannedStrategyTest, NarrowsPlacesButKeepsCapsAndTheStartArcAsLearned) {
+  // start -> n1 -> end: a cap on the arc from the start and on the next arc, a box at n1 and
+  // on the arc from it.
+  strategy::DomainConstraint cap{"Cup", Quantity::kAxisZ, {}, {}};
+  cap.region.type = strategy::RegionType::kCone;
+  cap.region.half_angle_deg = {0, 10};
+  strategy::DomainConstraint place{"Cup", Quantity::kPosition, {}, {}};
+  place.region.min = {0, 0, 0};
+  place.region.max = {0.1, 0.1, 0.1};
+  strategy::StrategyGraph learned;
+  learned.nodes.resize(3);
+  learned.nodes[0].id = "start";
+  learned.nodes[1].id = "n1";
+  learned.nodes[2].id = "end";
+  learned.nodes[1].constraints = {place};
+  learned.arcs.resize(2);
+  learned.arcs[0].from = "start";
+  learned.arcs[0].to = "n1";
+  learned.arcs[0].constraints = {cap, place};
+  learned.arcs[1].from = "n1";
+  learned.arcs[1].to = "end";
+  learned.arcs[1].constraints = {cap};
+  learned.arcs[1].duration = TimeUnion(1, 2);
+  const strategy::StrategyGraph planned = plannedStrategy(learned, 0.1);
+  EXPECT_DOUBLE_EQ(planned.nodes[1].constraints[0].region.min[0], 0.01);  // narrowed
+  EXPECT_DOUBLE_EQ(planned.nodes[1].constraints[0].region.max[0], 0.09);
+  EXPECT_EQ(planned.arcs[0].constraints[0].region, cap.region);  // the start arc: as learned
+  EXPECT_EQ(planned.arcs[0].constraints[1].region, place.region);
+  EXPECT_EQ(planned.arcs[1].constraints[0].region, cap.region);  // a cap: as learned
+  EXPECT_EQ(planned.arcs[1].duration, TimeUnion(1.1, 1.9));
+  EXPECT_THROW(plannedStrategy(learned, 0.5), UsageError);
 }
 
 }  // namespace

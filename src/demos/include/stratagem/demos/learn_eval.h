@@ -89,6 +89,14 @@ struct LearnEvalOptions {
   const std::atomic<bool>* cancel = nullptr;
 };
 
+/// The learned strategy as learn-eval plans it with `margin` (LearnEvalOptions::plan_margin):
+/// narrowed by withRegionMargin in its positions, orientation boxes, joints and durations. Kept
+/// as learned: the constraints of the arcs from the start node (the start, where the robot
+/// stands, holds them only as learned: a cup held 8.5 degrees from upright is outside a
+/// narrowed 8-degree cap), and every axis cone (a node's tilt ring near its arc's cap would no
+/// longer meet the narrowed cap). Throws UsageError for a margin outside [0, 0.5).
+strategy::StrategyGraph plannedStrategy(const strategy::StrategyGraph& learned, double margin);
+
 /// Per true node i > 0 (in node order), whether it may share the learned node of true node
 /// i - 1: there is a true arc from node i - 1 to node i and every such arc allows a duration of
 /// 0 (a settle where nothing moves is one pause to a segmenter). Entry 0 is false.
