@@ -76,8 +76,10 @@ RegisteredCommand addLearn(CLI::App& app) {
       "model and aligns them to one chain of nodes start, n1, ..., end (or takes the YAMLs'\n"
       "true keyframes with --true-keyframes), learns each arc's and node's informative\n"
       "constraints (the smallest regions enclosing every demonstration's values, paper\n"
-      "section VI) and its duration, writes the strategy YAML and, with --report, the\n"
-      "stratagem.learn-report/1 JSON. --robot and --scene are written as the strategy's\n"
+      "section VI) and its duration, and the grasps (an object that stands, then moves with\n"
+      "a hand, is attached at the node between and detached where it stands again), writes\n"
+      "the strategy YAML and, with --report, the stratagem.learn-report/1 JSON. --robot and "
+      "--scene are written as the strategy's\n"
       "defaults, so that `stratagem plan` runs it. Exit 2 on bad input.\n\n"
       "Example:\n  stratagem learn demos/pour_*.csv -o pour.yaml --report pour.json \\\n"
       "    --robot data/robots/bimanual_lwr.yaml --scene data/scenes/kitchen.yaml");
