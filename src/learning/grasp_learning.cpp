@@ -98,7 +98,12 @@ std::optional<LearnedGrasp> graspAt(const std::vector<Demonstration>& demos,
       const auto [distance, angle] = drift(demo, object, hand, range);
       return distance <= o.still_distance && angle <= o.still_angle_deg;
     };
-    if (inMost(demos, keyframes, k + 1, carried)) return LearnedGrasp{object, hand, k + 1};
+    if (!inMost(demos, keyframes, k + 1, carried)) continue;
+    LearnedGrasp grasp;
+    grasp.object = object;
+    grasp.hand = hand;
+    grasp.node = k + 1;
+    return grasp;
   }
   return std::nullopt;
 }

@@ -937,6 +937,7 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
                   termination,
                   allCandidates(smoothed, options),
                   recordedWorkspaceVolume(smoothed, options.workspace_margin),
+                  {},
                   {}};
   LearnedStrategy learned;
   strategy::StrategyGraph& graph = learned.strategy;

@@ -108,7 +108,11 @@ TEST(GraspLearningTest, NoGraspWhereNothingIsCarried) {
   strategy::StrategyGraph chain;
   chain.nodes.resize(2);
   chain.arcs.resize(1);
-  EXPECT_THROW(addGrasps(chain, {LearnedGrasp{"Block", "H1", 2}}), UsageError);
+  LearnedGrasp beyond;
+  beyond.object = "Block";
+  beyond.hand = "H1";
+  beyond.node = 2;  // the chain has nodes 0 and 1
+  EXPECT_THROW(addGrasps(chain, {beyond}), UsageError);
 }
 
 }  // namespace
