@@ -555,7 +555,19 @@ struct Span {
   std::optional<SampleRanges> previous;  ///< a node's: the previous node's samples
   bool from_start = false;               ///< an arc from the start node
   bool end = false;                      ///< the end node
+  /// Object and hand pairs a grasp holds together here: their relation is the grasp's.
+  std::vector<std::pair<std::string, std::string>> grasped;
 };
+
+/// Whether the candidate relates two bodies a grasp holds together on the span (a block's grip
+/// in the hand's frame while it is carried): the attach fixes that relation where the plan
+/// grasps, and a region learned for it could only forbid another grasp.
+bool relatesGrasped(const Candidate& c, const Span& span) {
+  return std::any_of(span.grasped.begin(), span.grasped.end(), [&](const auto& pair) {
+    return (c.body == pair.first && c.frame_body == pair.second) ||
+           (c.body == pair.second && c.frame_body == pair.first);
+  });
+}
 
 /// The largest extent of the entity's object, or kHandSize_m for a hand TCP.
 double entitySize(const Demonstration& demo, const std::string& entity) {
@@ -689,6 +701,7 @@ std::vector<strategy::DomainConstraint> learnConstraints(Learner& learner, const
   for (const Candidate& c : learner.candidates) {
     if ((node && !fitsNodes(c)) || (span.from_start && !fitsFromStart(c))) continue;
     if (std::find(still.begin(), still.end(), c.body) != still.end()) continue;
+    if (relatesGrasped(c, span)) continue;
     ++report.candidates;
     Scored s = fitted(learner, c,
                       thinned(rangeValues(learner.demos, c, span.ranges, learner.options)), node);
@@ -861,6 +874,19 @@ std::vector<std::string> heldStill(const std::vector<Demonstration>& demos,
   return still;
 }
 
+/// The object and hand pairs the grasps hold together on arc k (arc) or at node k: from the
+/// arc after the grasp's node to its release node, inclusive.
+std::vector<std::pair<std::string, std::string>> heldTogether(
+    const std::vector<LearnedGrasp>& grasps, std::size_t k, bool arc) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const LearnedGrasp& g : grasps) {
+    const bool after = arc ? k >= g.node : k > g.node;
+    const bool before = !g.release || (arc ? k < *g.release : k <= *g.release);
+    if (after && before) pairs.emplace_back(g.object, g.hand);
+  }
+  return pairs;
+}
+
 /// Grasp learning's thresholds: the learner's still and move thresholds.
 GraspLearningOptions graspOptions(const LearningOptions& o) {
   return {o.still_distance, o.still_angle_deg, o.move_distance};
@@ -956,6 +982,7 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
     arc.duration = durationOf(keyframes, k, options.duration_margin);
     arc.moving = movingGroups(smoothed, segmentRanges(demos, keyframes, k), options);
   }
+  const std::vector<LearnedGrasp> grasps = learnGrasps(smoothed, keyframes, graspOptions(options));
   for (std::size_t k = 0; k < count; ++k) {
     strategy::Node node;
     node.id = ids[k];
@@ -963,7 +990,7 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
       // What the arc into the node held still is where the previous node left it.
       ArcReport& report = learned.report.nodes.emplace_back(ArcReport{ids[k], ids[k], 0, 0, {}});
       const Span span{nodeRanges(demos, keyframes, k), nodeRanges(demos, keyframes, k - 1), false,
-                      k + 1 == count};
+                      k + 1 == count, heldTogether(grasps, k, false)};
       node.constraints = learnConstraints(
           learner, span,
           heldStill(smoothed, arcs[k - 1], segmentRanges(demos, keyframes, k - 1), options),
@@ -975,11 +1002,12 @@ LearnedStrategy learnStrategy(const std::vector<Demonstration>& demos,
     strategy::Arc& arc = arcs[k];
     ArcReport& report = learned.report.arcs.emplace_back(ArcReport{arc.from, arc.to, 0, 0, {}});
     arc.constraints = learnConstraints(
-        learner, {segmentRanges(demos, keyframes, k), {}, k == 0},
+        learner,
+        {segmentRanges(demos, keyframes, k), {}, k == 0, false, heldTogether(grasps, k, true)},
         heldStill(smoothed, arc, segmentRanges(demos, keyframes, k), options), report);
     graph.arcs.push_back(std::move(arc));
   }
-  addGrasps(graph, learnGrasps(smoothed, keyframes, graspOptions(options)));
+  addGrasps(graph, grasps);
   strategy::checkStructure(graph);
   learned.report.seconds = termination.elapsedSeconds();
   return learned;

@@ -92,6 +92,15 @@ TEST(GraspLearningTest, TheLearnedChainAttachesDetachesAndLetsTouch) {
   EXPECT_EQ(pairs(graph.arcs[1]), (Pairs{{"Block", "Table"}, {"Block", "Shelf"}}));
   EXPECT_DOUBLE_EQ(graph.arcs[1].contact_depth, kRestingDepth_m);
   EXPECT_TRUE(graph.arcs[2].allowed_contacts.empty());
+  // While it is carried, the block's relation to the hand is the grasp's, not a region's.
+  const auto relates = [](const strategy::DomainConstraint& c) {
+    return (c.object.starts_with("Block") && c.region.frame == "H1") ||
+           (c.object == "H1" && c.region.frame.starts_with("Block"));
+  };
+  for (const auto& c : graph.arcs[1].constraints)
+    EXPECT_FALSE(relates(c)) << strategy::toShortString(c);
+  for (const auto& c : graph.nodes[2].constraints)
+    EXPECT_FALSE(relates(c)) << strategy::toShortString(c);
   // The written strategy is one `plan` reads: attach before detach, pairs of known names.
   EXPECT_NO_THROW(strategy::checkStructure(graph));
 }
