@@ -11,30 +11,9 @@
 namespace stratagem::learning {
 namespace {
 
-using Range = std::pair<std::size_t, std::size_t>;
-
-/// Samples of segment k (node k to node k + 1) of demonstration d.
-Range segment(const std::vector<Demonstration>& demos,
-              const std::vector<std::vector<double>>& keyframes, std::size_t d, std::size_t k) {
-  return {nearestSample(demos[d].times, keyframes[d][k]),
-          nearestSample(demos[d].times, keyframes[d][k + 1])};
-}
-
-/// How far `entity`'s pose in `frame` gets over the range from where it starts: metres, degrees.
-std::pair<double, double> drift(const Demonstration& demo, const std::string& entity,
-                                const std::string& frame, Range range) {
-  const auto relative = [&](std::size_t i) {
-    return framePose(demo, frame, i).inverse() * framePose(demo, entity, i);
-  };
-  const Eigen::Isometry3d first = relative(range.first);
-  double distance = 0, angle = 0;
-  for (std::size_t i = range.first; i <= range.second; ++i) {
-    const Eigen::Isometry3d now = relative(i);
-    distance = std::max(distance, (now.translation() - first.translation()).norm());
-    const Eigen::AngleAxisd turn(first.linear().transpose() * now.linear());
-    angle = std::max(angle, radToDeg(std::abs(turn.angle())));
-  }
-  return {distance, angle};
+/// The still thresholds of grasp learning.
+StillThresholds stillOf(const GraspLearningOptions& o) {
+  return {o.still_distance, o.still_angle_deg};
 }
 
 /// Whether `test` holds on segment k of at least half of the demonstrations.
@@ -43,16 +22,8 @@ bool inMost(const std::vector<Demonstration>& demos,
             const std::vector<std::vector<double>>& keyframes, std::size_t k, Test test) {
   std::size_t count = 0;
   for (std::size_t d = 0; d < demos.size(); ++d)
-    if (test(demos[d], segment(demos, keyframes, d, k))) ++count;
+    if (test(demos[d], segmentOf(demos[d], keyframes[d], k))) ++count;
   return 2 * count >= demos.size();
-}
-
-/// The free objects: scene objects with pose channels of their own, not held by the scene.
-std::vector<std::string> freeObjects(const Demonstration& demo) {
-  std::vector<std::string> out;
-  for (const robot::SceneObject& object : demo.scene.objects)
-    if (!object.held_by && demo.poses.contains(object.name)) out.push_back(object.name);
-  return out;
 }
 
 /// The hand TCPs H<n> of the pose channels.
@@ -78,27 +49,31 @@ bool handNear(const std::vector<Demonstration>& demos,
   return 2 * count >= demos.size();
 }
 
+/// A test of one demonstration's segment: `object` still in `frame` (the world: it stands; a
+/// hand: it is carried).
+auto stillIn(const std::string& object, const std::string& frame, const GraspLearningOptions& o) {
+  return [&object, &frame, &o](const Demonstration& demo, SampleRange range) {
+    const auto [distance, angle] = drift(demo, object, frame, range);
+    return distance <= o.still_distance && angle <= o.still_angle_deg;
+  };
+}
+
+const std::string kWorld = "world";
+
 /// The grasp of `object` from node k + 1 on, when it stands on segment k and moves with a hand
 /// on segment k + 1.
 std::optional<LearnedGrasp> graspAt(const std::vector<Demonstration>& demos,
                                     const std::vector<std::vector<double>>& keyframes,
                                     const std::string& object, std::size_t k,
                                     const GraspLearningOptions& o) {
-  const auto stands = [&](const Demonstration& demo, Range range) {
-    const auto [distance, angle] = drift(demo, object, "world", range);
-    return distance <= o.still_distance && angle <= o.still_angle_deg;
+  const auto moves = [&](const Demonstration& demo, SampleRange range) {
+    return drift(demo, object, kWorld, range).first > o.move_distance;
   };
-  const auto moves = [&](const Demonstration& demo, Range range) {
-    return drift(demo, object, "world", range).first > o.move_distance;
-  };
-  if (!inMost(demos, keyframes, k, stands) || !inMost(demos, keyframes, k + 1, moves))
+  if (!inMost(demos, keyframes, k, stillIn(object, kWorld, o)) ||
+      !inMost(demos, keyframes, k + 1, moves))
     return std::nullopt;
   for (const std::string& hand : handsOf(demos.front())) {
-    const auto carried = [&](const Demonstration& demo, Range range) {
-      const auto [distance, angle] = drift(demo, object, hand, range);
-      return distance <= o.still_distance && angle <= o.still_angle_deg;
-    };
-    if (!inMost(demos, keyframes, k + 1, carried)) continue;
+    if (!inMost(demos, keyframes, k + 1, stillIn(object, hand, o))) continue;
     LearnedGrasp grasp;
     grasp.object = object;
     grasp.hand = hand;
@@ -113,13 +88,8 @@ std::optional<std::size_t> releaseOf(const std::vector<Demonstration>& demos,
                                      const std::vector<std::vector<double>>& keyframes,
                                      const LearnedGrasp& grasp, const GraspLearningOptions& o) {
   const std::size_t segments = keyframes.front().size() - 1;
-  for (std::size_t k = grasp.node + 1; k < segments; ++k) {
-    const auto stands = [&](const Demonstration& demo, Range range) {
-      const auto [distance, angle] = drift(demo, grasp.object, "world", range);
-      return distance <= o.still_distance && angle <= o.still_angle_deg;
-    };
-    if (inMost(demos, keyframes, k, stands)) return k;
-  }
+  for (std::size_t k = grasp.node + 1; k < segments; ++k)
+    if (inMost(demos, keyframes, k, stillIn(grasp.object, kWorld, o))) return k;
   return std::nullopt;
 }
 
@@ -138,19 +108,12 @@ void letRest(strategy::Arc& arc, const LearnedGrasp& grasp) {
   arc.contact_depth = std::min(arc.contact_depth, kRestingDepth_m);
 }
 
-/// The fixed scene objects: not held, and standing still over the whole of `demo` when it
-/// records them; `object` left out.
+/// The fixed scene objects but `object`.
 std::vector<std::string> fixedObjects(const Demonstration& demo, const std::string& object,
-                                      const GraspLearningOptions& o) {
+                                      const StillThresholds& still) {
   std::vector<std::string> out;
-  for (const robot::SceneObject& other : demo.scene.objects) {
-    if (other.name == object || other.held_by) continue;
-    if (demo.poses.contains(other.name)) {
-      const auto [distance, angle] = drift(demo, other.name, "world", {0, demo.times.size() - 1});
-      if (distance > o.still_distance || angle > o.still_angle_deg) continue;
-    }
-    out.push_back(other.name);
-  }
+  for (const robot::SceneObject& other : demo.scene.objects)
+    if (other.name != object && isFixedObject(demo, other.name, still)) out.push_back(other.name);
   return out;
 }
 
@@ -163,12 +126,12 @@ std::vector<LearnedGrasp> learnGrasps(const std::vector<Demonstration>& demos,
     throw UsageError("learnGrasps: one keyframe list per demonstration, at least one");
   std::vector<LearnedGrasp> grasps;
   const std::size_t segments = keyframes.front().size() - 1;
-  for (const std::string& object : freeObjects(demos.front())) {
+  for (const std::string& object : freeObjects(demos.front(), stillOf(options))) {
     for (std::size_t k = 0; k + 1 < segments; ++k) {
       std::optional<LearnedGrasp> grasp = graspAt(demos, keyframes, object, k, options);
       if (!grasp) continue;
       grasp->release = releaseOf(demos, keyframes, *grasp, options);
-      grasp->supports = fixedObjects(demos.front(), object, options);
+      grasp->supports = fixedObjects(demos.front(), object, stillOf(options));
       if (const std::string hand = "G" + grasp->hand.substr(1); demos.front().joints.contains(hand))
         grasp->hand_joints = hand;
       grasp->contact_from = grasp->node - 1;

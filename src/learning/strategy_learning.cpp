@@ -73,33 +73,15 @@ struct Learner {
   std::map<std::pair<std::string, std::string>, bool> held;  ///< isHeldThroughout per entity, frame
 };
 
-/// Whether the pose stays within the still thresholds of where it starts, over one
-/// demonstration (rotation by the angle of the relative rotation).
-bool staysPut(const Demonstration& demo, std::string_view entity, const LearningOptions& options) {
-  const Eigen::Isometry3d first = framePose(demo, entity, 0);
-  for (std::size_t i = 1; i < demo.times.size(); ++i) {
-    const Eigen::Isometry3d now = framePose(demo, entity, i);
-    const Eigen::AngleAxisd turn(first.linear().transpose() * now.linear());
-    if ((now.translation() - first.translation()).norm() > options.still_distance ||
-        std::abs(turn.angle()) > degToRad(options.still_angle_deg)) {
-      return false;
-    }
-  }
-  return true;
-}
-
-/// A scene object that is not held and, when it has pose channels, stays put.
-bool isFixedObject(const Demonstration& demo, std::string_view entity,
-                   const LearningOptions& options) {
-  const robot::SceneObject* object = demo.scene.findObject(entity.substr(0, entity.find('.')));
-  if (!object || object->held_by) return false;
-  return !demo.poses.contains(object->name) || staysPut(demo, object->name, options);
+/// The learner's still thresholds.
+StillThresholds stillOf(const LearningOptions& options) {
+  return {options.still_distance, options.still_angle_deg};
 }
 
 /// The rigid body of a pose entity, fixed objects being the world's.
 std::string bodyOf(const Demonstration& demo, std::string_view entity,
                    const LearningOptions& options) {
-  return isFixedObject(demo, entity, options) ? "world" : rigidBodyOf(demo, entity);
+  return isFixedObject(demo, entity, stillOf(options)) ? "world" : rigidBodyOf(demo, entity);
 }
 
 /// Whether a hand TCP holds a scene object (whose own values then say the same and transfer to
@@ -147,7 +129,8 @@ std::vector<std::string> referenceFrames(const Demonstration& demo,
   }
   for (const std::string& entity : poseEntities(demo)) {
     const bool hand = !demo.scene.findObject(entity.substr(0, entity.find('.')));
-    if (hand && !holdsAnObject(demo, entity) && !staysPut(demo, entity, options)) take(entity);
+    if (hand && !holdsAnObject(demo, entity) && !staysPut(demo, entity, stillOf(options)))
+      take(entity);
   }
   frames.push_back("world");
   return frames;
@@ -156,21 +139,10 @@ std::vector<std::string> referenceFrames(const Demonstration& demo,
 /// Whether the entity's pose in `frame` changes over some demonstration.
 bool varies(const std::vector<Demonstration>& demos, const std::string& entity,
             const std::string& frame, const LearningOptions& options) {
-  const double still_angle = degToRad(options.still_angle_deg);
-  for (const Demonstration& demo : demos) {
-    const Eigen::Isometry3d first =
-        framePose(demo, frame, 0).inverse() * framePose(demo, entity, 0);
-    for (std::size_t i = 1; i < demo.times.size(); ++i) {
-      const Eigen::Isometry3d now =
-          framePose(demo, frame, i).inverse() * framePose(demo, entity, i);
-      const Eigen::AngleAxisd turn(first.linear().transpose() * now.linear());
-      if ((now.translation() - first.translation()).norm() > options.still_distance ||
-          std::abs(turn.angle()) > still_angle) {
-        return true;
-      }
-    }
-  }
-  return false;
+  return std::any_of(demos.begin(), demos.end(), [&](const Demonstration& demo) {
+    const auto [distance, angle] = drift(demo, entity, frame, {0, demo.times.size() - 1});
+    return distance > options.still_distance || angle > options.still_angle_deg;
+  });
 }
 
 std::optional<int> axisIndex(Quantity quantity) {
@@ -199,7 +171,8 @@ bool fitsNodes(const Candidate& c) {
 FrameKind frameKind(const Demonstration& demo, const std::string& frame,
                     const LearningOptions& options) {
   if (frame == "world") return FrameKind::kWorld;
-  const bool obstacle = frame.find('.') == std::string::npos && isFixedObject(demo, frame, options);
+  const bool obstacle =
+      frame.find('.') == std::string::npos && isFixedObject(demo, frame, stillOf(options));
   return obstacle ? FrameKind::kObstacle : FrameKind::kNamed;
 }
 
@@ -758,10 +731,8 @@ void checkKeyframes(const Demonstration& demo, const std::vector<double>& keyfra
 SampleRanges segmentRanges(const std::vector<Demonstration>& demos,
                            const std::vector<std::vector<double>>& keyframes, std::size_t k) {
   SampleRanges ranges;
-  for (std::size_t d = 0; d < demos.size(); ++d) {
-    ranges.emplace_back(nearestSample(demos[d].times, keyframes[d][k]),
-                        nearestSample(demos[d].times, keyframes[d][k + 1]));
-  }
+  for (std::size_t d = 0; d < demos.size(); ++d)
+    ranges.push_back(segmentOf(demos[d], keyframes[d], k));
   return ranges;
 }
 
@@ -794,23 +765,15 @@ TimeUnion durationOf(const std::vector<std::vector<double>>& keyframes, std::siz
 /// How far a group gets from where it was at the segment's start: metres and degrees.
 std::pair<double, double> excursion(const Demonstration& demo, const std::string& group,
                                     std::pair<std::size_t, std::size_t> range) {
-  double distance = 0;
-  double angle = 0;
   if (const auto hand = demo.joints.find(group); hand != demo.joints.end()) {
+    double angle = 0;
     for (std::size_t i = range.first; i <= range.second; ++i) {
       const Eigen::VectorXd change = hand->second[i] - hand->second[range.first];
       angle = std::max(angle, radToDeg(change.cwiseAbs().maxCoeff()));
     }
-    return {distance, angle};
+    return {0.0, angle};
   }
-  const Eigen::Isometry3d first = framePose(demo, group, range.first);
-  for (std::size_t i = range.first; i <= range.second; ++i) {
-    const Eigen::Isometry3d now = framePose(demo, group, i);
-    distance = std::max(distance, (now.translation() - first.translation()).norm());
-    const Eigen::AngleAxisd turn(first.linear().transpose() * now.linear());
-    angle = std::max(angle, radToDeg(std::abs(turn.angle())));
-  }
-  return {distance, angle};
+  return drift(demo, group, "world", range);
 }
 
 /// Whether `group` moves on the segment (more than move_distance or move_angle_deg from where
@@ -847,17 +810,6 @@ std::optional<std::vector<std::string>> movingGroups(const std::vector<Demonstra
   return moving;
 }
 
-/// The free scene objects with pose channels of their own (a block that stands until it is
-/// grasped and lifted): what the robot moves only once it holds them.
-std::vector<std::string> freeObjects(const Demonstration& demo, const LearningOptions& options) {
-  std::vector<std::string> objects;
-  for (const robot::SceneObject& object : demo.scene.objects)
-    if (demo.poses.contains(object.name) && !object.held_by &&
-        !isFixedObject(demo, object.name, options))
-      objects.push_back(object.name);
-  return objects;
-}
-
 /// What a segment holds still: every group of the demonstrations not in the arc's `moving`, and
 /// every free object that does not move on it in most demonstrations (a block standing while
 /// the hand comes down to it: the robot cannot act on it, and where it stands is the scene's).
@@ -869,7 +821,7 @@ std::vector<std::string> heldStill(const std::vector<Demonstration>& demos,
     for (const std::string& group : groupsOf(demos.front()))
       if (std::find(arc.moving->begin(), arc.moving->end(), group) == arc.moving->end())
         still.push_back(group);
-  for (const std::string& object : freeObjects(demos.front(), options))
+  for (const std::string& object : freeObjects(demos.front(), stillOf(options)))
     if (!movesInMost(demos, object, ranges, options)) still.push_back(object);
   return still;
 }
