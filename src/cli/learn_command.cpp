@@ -108,10 +108,6 @@ RegisteredCommand addLearn(CLI::App& app) {
                   "Constraints kept per node")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--padding", options->request.learning.padding,
-                  "Added to every region's outer bounds (m, m/s, N, rad)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
   cmd->add_option("--max-workspace-ratio", options->request.learning.max_workspace_ratio,
                   "Largest volume / reference volume of an informative region")
       ->check(CLI::NonNegativeNumber)
@@ -146,6 +142,10 @@ void addLearningChoices(CLI::App* cmd, learning::LearningOptions& learning,
       ->capture_default_str();
   cmd->add_option("--refinements", alignment.max_refinements,
                   "Rounds of the alignment's segment-descriptor refinement (0: evidence alone)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--padding", learning.padding,
+                  "Added to every region's outer bounds (m, m/s, N, rad)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_flag("!--no-growth", learning.grow,

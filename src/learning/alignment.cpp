@@ -106,7 +106,7 @@ std::map<std::string, std::vector<double>> descriptorLevels(const Demonstration&
   return levels;
 }
 
-/// The first and last samples and every event of probabilityPeaks in between, with its
+/// The first and last samples and every event of keyframeEvents in between, with its
 /// evidence (0 at the ends).
 Candidates candidates(const Demonstration& demo, const std::vector<double>& p,
                       const KeyframeDetectionOptions& detection,
@@ -115,9 +115,9 @@ Candidates candidates(const Demonstration& demo, const std::vector<double>& p,
   Candidates c;
   c.samples.push_back(0);
   c.evidence.push_back(0.0);
-  for (const std::size_t sample : probabilityPeaks(p, demo.times, detection)) {
-    c.samples.push_back(sample);
-    c.evidence.push_back(logOdds(p[sample]));
+  for (const KeyframeEvent& event : keyframeEvents(demo, p, detection)) {
+    c.samples.push_back(event.sample);
+    c.evidence.push_back(logOdds(event.strength));
   }
   c.samples.push_back(p.size() - 1);
   c.evidence.push_back(0.0);

@@ -391,6 +391,11 @@ FittedRegion fitCylinder(Fit& fit, const Points& points, bool point_valued) {
   if (fit.takesFrameAxes(cylinderIn(fit, points, along_z.rotation, along_z.origin).volume,
                          cylinderIn(fit, points, axis.rotation, axis.origin).volume))
     axis = along_z;
+  const AxisFrame on_axis{upright, Eigen::Vector3d::Zero()};
+  if (point_valued &&
+      cylinderIn(fit, points, on_axis.rotation, on_axis.origin).volume <=
+          fit.options.centred_slack * cylinderIn(fit, points, axis.rotation, axis.origin).volume)
+    axis = on_axis;
   return cylinderAbout(fit, points, axis, point_valued);
 }
 
@@ -695,6 +700,7 @@ void checkRequest(RegionType type, Quantity quantity, std::size_t count,
   }
   if (!(options.axis_aligned_slack >= 1))
     throw UsageError(what + "axis_aligned_slack must be >= 1");
+  if (!(options.centred_slack >= 1)) throw UsageError(what + "centred_slack must be >= 1");
   if (!(options.min_inner_fraction >= 0 && options.min_inner_fraction <= 1)) {
     throw UsageError(what + "min_inner_fraction must lie in [0, 1]");
   }

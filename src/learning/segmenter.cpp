@@ -9,6 +9,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "rest_stretch.h"
 #include "stratagem/core/error.h"
 
 namespace stratagem::learning {
@@ -276,17 +277,24 @@ std::vector<double> nodeProbabilities(const SegmenterModel& model, const Demonst
   return toVector(p);
 }
 
-std::vector<std::size_t> probabilityPeaks(const std::vector<double>& p,
-                                          const std::vector<double>& times,
-                                          const KeyframeDetectionOptions& options) {
+namespace {
+
+/// A run of high node probability (or a weak peak alone): its samples and its peak.
+struct ProbabilityRun {
+  std::size_t first = 0, last = 0, peak = 0;
+};
+
+std::vector<ProbabilityRun> probabilityRuns(const std::vector<double>& p,
+                                            const std::vector<double>& times,
+                                            const KeyframeDetectionOptions& options) {
   if (p.size() != times.size())
     throw UsageError("probabilityPeaks: the probabilities and times differ in length");
   const std::size_t n = p.size();
-  std::vector<std::size_t> peaks;
+  std::vector<ProbabilityRun> runs;
   std::size_t i = 1;
   while (i + 1 < n) {
     if (p[i] < options.threshold) {
-      if (p[i] >= p[i - 1] && p[i] > p[i + 1]) peaks.push_back(i);
+      if (p[i] >= p[i - 1] && p[i] > p[i + 1]) runs.push_back({i, i, i});
       ++i;
       continue;
     }
@@ -300,21 +308,40 @@ std::vector<std::size_t> probabilityPeaks(const std::vector<double>& p,
     // A run from the first sample or to the last is the pause at the start or the end node.
     const bool at_start = i == 1 && p[0] >= options.threshold;
     const bool at_end = last + 2 == n && p[n - 1] >= options.threshold;
-    if (!at_start && !at_end) peaks.push_back(strongestSample(p, times, i, last));
+    if (!at_start && !at_end) runs.push_back({i, last, strongestSample(p, times, i, last)});
     i = last + 1;
   }
+  return runs;
+}
+
+}  // namespace
+
+std::vector<std::size_t> probabilityPeaks(const std::vector<double>& p,
+                                          const std::vector<double>& times,
+                                          const KeyframeDetectionOptions& options) {
+  std::vector<std::size_t> peaks;
+  for (const ProbabilityRun& run : probabilityRuns(p, times, options)) peaks.push_back(run.peak);
   return peaks;
+}
+
+std::vector<KeyframeEvent> keyframeEvents(const Demonstration& demo, const std::vector<double>& p,
+                                          const KeyframeDetectionOptions& options) {
+  const RestFinder rest(demo, options.rest_half_window_s);
+  std::vector<KeyframeEvent> events;
+  for (const ProbabilityRun& run : probabilityRuns(p, demo.times, options))
+    events.push_back({rest.restingMiddle({run.first, run.last}, run.peak), p[run.peak]});
+  return events;
 }
 
 std::vector<double> detectKeyframes(const SegmenterModel& model, const Demonstration& demo,
                                     const KeyframeDetectionOptions& options) {
-  const std::vector<double> p = nodeProbabilities(model, demo);
-  std::vector<std::size_t> peaks = probabilityPeaks(p, demo.times, options);
-  std::erase_if(peaks, [&](std::size_t i) { return p[i] < options.threshold; });
-  std::stable_sort(peaks.begin(), peaks.end(), [&](auto a, auto b) { return p[a] > p[b]; });
+  std::vector<KeyframeEvent> events = keyframeEvents(demo, nodeProbabilities(model, demo), options);
+  std::erase_if(events, [&](const KeyframeEvent& e) { return e.strength < options.threshold; });
+  std::stable_sort(events.begin(), events.end(),
+                   [](const auto& a, const auto& b) { return a.strength > b.strength; });
   std::vector<double> keyframes{demo.times.front(), demo.times.back()};
-  for (const std::size_t i : peaks) {
-    const double t = demo.times[i];
+  for (const KeyframeEvent& event : events) {
+    const double t = demo.times[event.sample];
     const auto far = [&](double k) { return std::abs(t - k) >= options.min_separation_seconds; };
     if (std::all_of(keyframes.begin(), keyframes.end(), far)) keyframes.push_back(t);
   }

@@ -144,6 +144,36 @@ TEST(RegionFitTest, CylinderFindsTheAnnulusOfACircleDrawnOnATable) {
   expectEncloses(fit, Quantity::kPosition, values);
 }
 
+TEST(RegionFitTest, CylinderOfAFewPointsScatteredAboutTheFrameAxisIsCentredOnIt) {
+  // A descent within 3 mm of a point 1.1 mm off the frame's z axis (where a few
+  // demonstrations happened to go): the cylinder about that axis (what a hand held over a
+  // block's axis means) is taken, while a descent far off the axis keeps its own centre.
+  Points near_axis;
+  for (int i = 0; i < 40; ++i) {
+    const double angle = 2.4 * i, radius = 0.003 * std::sqrt((i % 10 + 1) / 10.0);
+    near_axis.emplace_back(0.0008 + radius * std::cos(angle), 0.0008 + radius * std::sin(angle),
+                           0.005 * i);
+  }
+  const FittedRegion centred = fitRegion(RegionType::kCylinder, Quantity::kPosition, near_axis);
+  EXPECT_TRUE(centred.region.offset.xyz.head<2>().isZero());
+  EXPECT_TRUE(centred.region.offset.rpy_deg.isZero());
+  expectEncloses(centred, Quantity::kPosition, near_axis);
+
+  Points far_off = near_axis;
+  for (Eigen::Vector3d& p : far_off) p.x() += 0.2;
+  const FittedRegion off = fitRegion(RegionType::kCylinder, Quantity::kPosition, far_off);
+  EXPECT_GT(off.region.offset.xyz.x(), 0.19);
+  expectEncloses(off, Quantity::kPosition, far_off);
+
+  RegionFitOptions never;
+  never.centred_slack = 1.0;
+  const FittedRegion free = fitRegion(RegionType::kCylinder, Quantity::kPosition, near_axis, never);
+  EXPECT_FALSE(free.region.offset.xyz.head<2>().isZero());
+  EXPECT_LT(free.volume, centred.volume);
+  never.centred_slack = 0.5;
+  EXPECT_THROW(fitRegion(RegionType::kCylinder, Quantity::kPosition, near_axis, never), UsageError);
+}
+
 TEST(RegionFitTest, CylinderOfAVelocityHasOnlyARotation) {
   Rng rng(5);
   const constraints::CylinderRegion known({0, 0.05}, {0.2, 0.5});

@@ -197,6 +197,67 @@ TEST(SegmenterTest, ThePausesAtTheStartAndTheEndAreNoEvents) {
   EXPECT_EQ(probabilityPeaks(rest.p, rest.times, KeyframeDetectionOptions{}).size(), 1u);
 }
 
+/// A hand that creeps into a stop after a long approach (4 s, 0.3 m along x), rests 0.3 s and
+/// leaves quickly (1 s, 0.2 m down), with 1 mm of noise; a block stands still beside it.
+struct CreepingStop {
+  Demonstration demo;
+  double arrive = 4.0, depart = 4.3;
+  Eigen::Vector3d rest{0.3, 0, 0.2};
+};
+
+CreepingStop creepingStop() {
+  CreepingStop c;
+  Rng rng(5);
+  for (int i = 0; i * kDt <= 6.0 + 1e-9; ++i) {
+    const double t = i * kDt;
+    Eigen::Vector3d hand(0.3 * minimumJerk(t / c.arrive), 0,
+                         0.2 - 0.2 * minimumJerk((t - c.depart) / 1.0));
+    const auto noise = [&] { return Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()); };
+    c.demo.times.push_back(t);
+    c.demo.poses["H1"].push_back({hand + 1e-3 * noise(), Eigen::Quaterniond::Identity()});
+    c.demo.poses["Block"].push_back(
+        {Eigen::Vector3d(0.5, 0.1, 0) + 1e-3 * noise(), Eigen::Quaterniond::Identity()});
+  }
+  return c;
+}
+
+/// The hand's mean position over the 0.2 s around sample i.
+Eigen::Vector3d meanHand(const Demonstration& demo, std::size_t i) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t j = i - 10; j <= i + 10; ++j) sum += demo.poses.at("H1")[j].position;
+  return sum / 21;
+}
+
+TEST(SegmenterTest, AnEventLiesWhereTheDemonstrationRestsNotWhereItCreeps) {
+  const CreepingStop c = creepingStop();
+  // The node probability is high from 1 s before the arrival (the creep) to 0.2 s after the
+  // departure, strongest 0.8 s before the arrival, where the hand is still 5 mm off.
+  std::vector<double> p(c.demo.times.size(), 0.1);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (c.demo.times[i] > c.arrive - 1.0 && c.demo.times[i] < c.depart + 0.2) p[i] = 0.7;
+  const std::size_t peak = 320;
+  p[peak] = 0.9;
+  ASSERT_GT((meanHand(c.demo, peak) - c.rest).norm(), 0.004);
+
+  const std::vector<KeyframeEvent> events = keyframeEvents(c.demo, p);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_DOUBLE_EQ(events[0].strength, 0.9);
+  EXPECT_LT((meanHand(c.demo, events[0].sample) - c.rest).norm(), 0.001);
+  EXPECT_NEAR(c.demo.times[events[0].sample], (c.arrive + c.depart) / 2, 0.25);
+}
+
+TEST(SegmenterTest, AnEventWithoutARestStaysAtItsPeak) {
+  // The same demonstration, high probability over the fast middle of the approach only.
+  const CreepingStop c = creepingStop();
+  std::vector<double> p(c.demo.times.size(), 0.1);
+  for (std::size_t i = 150; i < 250; ++i) p[i] = 0.7;
+  p[200] = 0.8;
+  const std::vector<KeyframeEvent> events = keyframeEvents(c.demo, p);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].sample, 200u);
+  EXPECT_THROW(keyframeEvents(c.demo, {0.1, 0.2}), UsageError);
+}
+
 TEST(SegmenterTest, TrainingIsDeterministic) {
   const std::vector<Demonstration> demos = demonstrations(1, 3);
   const SegmenterModel a = trainSegmenter(demos);

@@ -19,7 +19,9 @@
 ///   (4 parameters), which can only shrink the volume (an annulus, the paper's example, has a
 ///   better centre than its enclosing circle's). The cylinder about the reference z axis, centred
 ///   at the smallest circle enclosing the values across it, is taken within
-///   RegionFitOptions::axis_aligned_slack of that optimum. Radius [r_in, r_out] from the distances
+///   RegionFitOptions::axis_aligned_slack of that optimum, and for positions the one about
+///   the reference z axis itself within RegionFitOptions::centred_slack of the one taken.
+///   Radius [r_in, r_out] from the distances
 ///   to the axis, z [z_min, z_max] along it. Volume pi (r_out^2 - r_in^2) (z_max - z_min).
 /// - cone on a direction quantity (axis_*, velocity, force, torque): the values' directions
 ///   (zero vectors have none and are left out, see FittedRegion::ignored); the axis is
@@ -91,6 +93,11 @@ struct RegionFitOptions {
   /// transfers, while the optimum leans towards where a few demonstrations happened to go.
   /// >= 1 (1: only when as small).
   double axis_aligned_slack = 2.0;
+  /// A cylinder of positions about the frame's own z axis through its origin (centred on a
+  /// cup's or a block's axis) is taken instead of the one centred where the values happened to
+  /// lie when its volume is at most this many times that one's: a few demonstrations scatter
+  /// about an object's axis, and their centre is off it by chance. >= 1.
+  double centred_slack = 2.0;
   /// Seed of the random point order of the enclosing-ball solver (the fit does not depend on
   /// it beyond rounding; the same seed gives the same fit).
   std::uint64_t seed = 1;

@@ -58,6 +58,14 @@ struct SegmenterTrainingOptions {
 struct KeyframeDetectionOptions {
   double threshold = 0.5;               ///< least probability of a detected keyframe
   double min_separation_seconds = 0.5;  ///< least time between two keyframes, seconds
+  /// Half-window of the moving mean under which keyframeEvents looks for a rest, seconds (> 0).
+  double rest_half_window_s = 0.1;
+};
+
+/// One keyframe event of a demonstration.
+struct KeyframeEvent {
+  std::size_t sample = 0;  ///< where the node is placed
+  double strength = 0;     ///< the node probability at the event's peak
 };
 
 /// How well detected keyframes match true ones.
@@ -92,8 +100,18 @@ std::vector<std::size_t> probabilityPeaks(const std::vector<double>& p,
                                           const std::vector<double>& times,
                                           const KeyframeDetectionOptions& options);
 
+/// The events of probabilityPeaks for `demo` and its node probabilities `p`, each placed where
+/// the demonstration rests within the event's run of high probability: the middle of the
+/// longest part of the run over which every recorded pose and hand joint stays within its noise
+/// (estimated from the demonstration). The run of a stop also holds the slow end of the motion
+/// into it and the slow start of the one out, and its strongest probability can lie where a
+/// long approach still creeps, millimetres off its rest. An event without such a rest (a slow
+/// turn, a weak peak) stays at its peak. Throws UsageError for a `p` of another length.
+std::vector<KeyframeEvent> keyframeEvents(const Demonstration& demo, const std::vector<double>& p,
+                                          const KeyframeDetectionOptions& options = {});
+
 /// The keyframe times of `demo`, increasing: its first and last times always, and every event
-/// of probabilityPeaks at or above the threshold, strongest first, that lies at least the
+/// of keyframeEvents at or above the threshold, strongest first, that lies at least the
 /// minimum separation from every keyframe already taken (non-maximum suppression).
 std::vector<double> detectKeyframes(const SegmenterModel& model, const Demonstration& demo,
                                     const KeyframeDetectionOptions& options = {});
