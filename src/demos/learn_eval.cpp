@@ -201,6 +201,22 @@ void matchConstraints(const strategy::StrategyGraph& truth, const strategy::Stra
   summarise(row);
 }
 
+/// Adds the arcs' and nodes' coverage of one held-out demonstration to the sums `segments`
+/// (empty at the first).
+void addSegments(const learning::Coverage& coverage,
+                 std::vector<learning::SegmentCoverage>& segments) {
+  std::vector<learning::SegmentCoverage> these = coverage.arcs;
+  these.insert(these.end(), coverage.nodes.begin(), coverage.nodes.end());
+  if (segments.empty()) {
+    segments = std::move(these);
+    return;
+  }
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    segments[i].samples += these[i].samples;
+    segments[i].inside += these[i].inside;
+  }
+}
+
 /// Coverage of the held-out demonstrations, each aligned alone to the learned node count.
 void scoreCoverage(const Context& context, const std::vector<Demonstration>& held_out,
                    LearnEvalRow& row) {
@@ -229,6 +245,7 @@ void scoreCoverage(const Context& context, const std::vector<Demonstration>& hel
         keyframes.front());
     row.coverage_samples += coverage.samples;
     row.coverage_inside += coverage.inside;
+    addSegments(coverage, row.coverage_segments);
   }
   if (row.coverage_samples > 0)
     row.coverage = row.coverage_inside / static_cast<double>(row.coverage_samples);

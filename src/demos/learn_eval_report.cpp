@@ -47,6 +47,16 @@ ConstraintMatch matchOf(const Json& json) {
   return match;
 }
 
+Json segmentsJson(const std::vector<learning::SegmentCoverage>& segments) {
+  Json json = Json::array();
+  for (const learning::SegmentCoverage& segment : segments)
+    json.push_back({{"from", segment.from},
+                    {"to", segment.to},
+                    {"samples", segment.samples},
+                    {"inside", segment.inside}});
+  return json;
+}
+
 Json rowJson(const LearnEvalRow& row) {
   Json matches = Json::array();
   for (const ConstraintMatch& match : row.matches) matches.push_back(matchJson(match));
@@ -73,7 +83,8 @@ Json rowJson(const LearnEvalRow& row) {
                {{"share", row.coverage},
                 {"samples", row.coverage_samples},
                 {"inside", row.coverage_inside},
-                {"skipped_demos", row.coverage_skipped}}},
+                {"skipped_demos", row.coverage_skipped},
+                {"segments", segmentsJson(row.coverage_segments)}}},
               {"planning",
                {{"scenes", row.scenes},
                 {"planned", row.planned},
@@ -111,6 +122,11 @@ LearnEvalRow rowOf(const Json& json) {
   row.coverage_samples = coverage.at("samples").get<int>();
   row.coverage_inside = coverage.at("inside").get<int>();
   row.coverage_skipped = coverage.at("skipped_demos").get<int>();
+  if (const auto segments = coverage.find("segments"); segments != coverage.end())
+    for (const Json& segment : *segments)
+      row.coverage_segments.push_back(
+          {segment.at("from").get<std::string>(), segment.at("to").get<std::string>(),
+           segment.at("samples").get<int>(), segment.at("inside").get<int>()});
   const Json& planning = json.at("planning");
   row.scenes = planning.at("scenes").get<int>();
   row.planned = planning.at("planned").get<int>();

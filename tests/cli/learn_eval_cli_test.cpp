@@ -60,6 +60,17 @@ TEST(LearnEvalCliTest, ScoresEachTrainingCountInATableAndJson) {
   EXPECT_EQ(row["regions"]["true_constraints"], 4);
   EXPECT_EQ(row["regions"]["constraints"].size(), 4u);
   EXPECT_GT(row["coverage"]["samples"].get<int>(), 100);
+  // Per learned arc (two) and constrained node: the held-out samples, summing to the total.
+  int segment_samples = 0, segment_inside = 0;
+  for (const nlohmann::json& segment : row["coverage"]["segments"]) {
+    segment_samples += segment["samples"].get<int>();
+    segment_inside += segment["inside"].get<int>();
+    EXPECT_LE(segment["inside"].get<int>(), segment["samples"].get<int>());
+  }
+  EXPECT_GE(row["coverage"]["segments"].size(), 2u);
+  EXPECT_EQ(row["coverage"]["segments"][0]["from"], "start");
+  EXPECT_EQ(segment_samples, row["coverage"]["samples"].get<int>());
+  EXPECT_EQ(segment_inside, row["coverage"]["inside"].get<int>());
   EXPECT_EQ(row["planning"]["scenes"], 1);
   // One outcome per scene, in the JSON and the table's notes.
   ASSERT_EQ(row["planning"]["outcomes"].size(), 1u);

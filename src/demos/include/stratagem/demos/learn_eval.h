@@ -147,10 +147,13 @@ struct LearnEvalRow {
   int coverage_inside = 0;   ///< of those, inside the learned constraints
   double coverage = 1.0;     ///< inside / samples (1 when nothing was tested)
   int coverage_skipped = 0;  ///< held-out demonstrations too short for the learned nodes
-  int scenes = 0;            ///< new scenes tried
-  int planned = 0;           ///< of those, scenes where the learned strategy was planned
-  int satisfied = 0;         ///< of those, plans that satisfy the true strategy
-  double learning_s = 0;     ///< alignment and learning, wall-clock seconds
+  /// Per learned arc, then per node with constraints: the held-out samples tested and inside,
+  /// summed over the held-out demonstrations (where coverage is lost).
+  std::vector<learning::SegmentCoverage> coverage_segments;
+  int scenes = 0;         ///< new scenes tried
+  int planned = 0;        ///< of those, scenes where the learned strategy was planned
+  int satisfied = 0;      ///< of those, plans that satisfy the true strategy
+  double learning_s = 0;  ///< alignment and learning, wall-clock seconds
   /// Lower end of the exact 95% (Clopper–Pearson) interval of planned / scenes; 0 without
   /// scenes.
   double planned_lower95 = 0;
