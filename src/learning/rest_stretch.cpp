@@ -43,7 +43,8 @@ RestFinder::RestFinder(const Demonstration& demo, double half_window_s) {
   };
   for (const auto& [entity, raw] : demo.poses) {
     const std::vector<PoseSample>& mean = smoothed.poses.at(entity);
-    Channel position, orientation;
+    ValueChannel position;
+    OrientationChannel orientation;
     std::vector<double> distances, angles;
     for (std::size_t i = 0; i < raw.size(); ++i) {
       position.values.push_back(mean[i].position);
@@ -53,51 +54,49 @@ RestFinder::RestFinder(const Demonstration& demo, double half_window_s) {
     }
     position.tolerance = tolerance(median(std::move(distances)) / kMedianPerSigma3d);
     orientation.tolerance = tolerance(median(std::move(angles)) / kMedianPerSigma3d);
-    channels_.push_back(std::move(position));
-    channels_.push_back(std::move(orientation));
+    values_.push_back(std::move(position));
+    orientations_.push_back(std::move(orientation));
   }
   for (const auto& [hand, raw] : demo.joints) {
     const std::vector<Eigen::VectorXd>& mean = smoothed.joints.at(hand);
-    Channel joints{mean, {}, 0};
     double sigma = 0;
-    for (Eigen::Index j = 0; raw.size() > 0 && j < raw.front().size(); ++j) {
+    for (Eigen::Index j = 0; !raw.empty() && j < raw.front().size(); ++j) {
       std::vector<double> residuals;
       for (std::size_t i = 0; i < raw.size(); ++i)
         residuals.push_back(std::abs(raw[i][j] - mean[i][j]));
       sigma = std::max(sigma, median(std::move(residuals)) / kMedianPerSigma1d);
     }
-    joints.tolerance = tolerance(sigma);
-    channels_.push_back(std::move(joints));
+    values_.push_back({mean, tolerance(sigma)});
   }
+}
+
+std::size_t RestFinder::restsUntil(std::size_t first, std::size_t last) const {
+  std::vector<Eigen::VectorXd> low, high;  // per value channel, the range seen from `first`
+  for (const ValueChannel& c : values_) {
+    low.push_back(c.values[first]);
+    high.push_back(c.values[first]);
+  }
+  std::size_t until = first;
+  for (; until < last; ++until) {
+    const std::size_t next = until + 1;
+    for (std::size_t k = 0; k < values_.size(); ++k) {
+      low[k] = low[k].cwiseMin(values_[k].values[next]);
+      high[k] = high[k].cwiseMax(values_[k].values[next]);
+      if ((high[k] - low[k]).maxCoeff() > values_[k].tolerance) return until;
+    }
+    for (const OrientationChannel& c : orientations_)
+      if (c.orientations[next].angularDistance(c.orientations[first]) > c.tolerance) return until;
+  }
+  return until;
 }
 
 std::size_t RestFinder::restingMiddle(SampleRange stretch, std::size_t fallback) const {
   const auto [first, last] = stretch;
   std::size_t best_first = fallback, best_length = 0;
   for (std::size_t s = first; s <= last && last - s + 1 > best_length; ++s) {
-    std::size_t e = s;
-    // Per value channel, the least and largest value seen from s on.
-    std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> bounds;
-    for (const Channel& c : channels_)
-      if (!c.values.empty()) bounds.emplace_back(c.values[s], c.values[s]);
-    while (e + 1 <= last) {
-      bool still = true;
-      std::size_t b = 0;
-      for (const Channel& c : channels_) {
-        if (c.values.empty()) {
-          still = still && c.orientations[e + 1].angularDistance(c.orientations[s]) <= c.tolerance;
-          continue;
-        }
-        auto& [low, high] = bounds[b++];
-        low = low.cwiseMin(c.values[e + 1]);
-        high = high.cwiseMax(c.values[e + 1]);
-        still = still && (high - low).maxCoeff() <= c.tolerance;
-      }
-      if (!still) break;
-      ++e;
-    }
-    if (e - s + 1 > best_length) {
-      best_length = e - s + 1;
+    const std::size_t length = restsUntil(s, last) - s + 1;
+    if (length > best_length) {
+      best_length = length;
       best_first = s;
     }
   }

@@ -32,12 +32,21 @@ class RestFinder {
   static constexpr double kRestNoiseMultiple = 6.0;
 
  private:
-  struct Channel {
-    std::vector<Eigen::VectorXd> values;  ///< smoothed, per sample (empty for orientations)
-    std::vector<Eigen::Quaterniond> orientations;  ///< smoothed, per sample
-    double tolerance = 0;                          ///< kRestNoiseMultiple noise levels
+  /// A position's or a hand's joints, smoothed, per sample.
+  struct ValueChannel {
+    std::vector<Eigen::VectorXd> values;
+    double tolerance = 0;  ///< kRestNoiseMultiple noise levels
   };
-  std::vector<Channel> channels_;
+  /// An orientation, smoothed, per sample.
+  struct OrientationChannel {
+    std::vector<Eigen::Quaterniond> orientations;
+    double tolerance = 0;  ///< kRestNoiseMultiple noise levels, radians
+  };
+  /// The last sample from `first` on (at most `last`) up to which every channel stays put.
+  std::size_t restsUntil(std::size_t first, std::size_t last) const;
+
+  std::vector<ValueChannel> values_;
+  std::vector<OrientationChannel> orientations_;
   std::size_t window_samples_ = 1;
 };
 
