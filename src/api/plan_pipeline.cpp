@@ -33,6 +33,7 @@ PlannedStrategy planStrategy(const Problem& problem, const PlanRequest& request)
   options.planner = request.planner;
   options.parameters = request.parameters;
   options.progress = request.progress;
+  options.timing_acceleration = request.retime ? request.acceleration : 0;
   const Termination termination =
       Termination::timeBudget(request.budget_s).withCancelFlag(request.cancel);
   PlannedStrategy planned;
@@ -56,6 +57,11 @@ PlannedStrategy planStrategy(const Problem& problem, const PlanRequest& request)
   auto timed = request.retime ? planning::parameterizeTime(whole, final_plan, time_options)
                               : planning::TimeParameterization{planning::toTimedPath(final_plan),
                                                                false, "--no-retime"};
+  if (request.retime && request.shortcut && !timed.within_acceleration_limits) {
+    // Shortening can crowd more motion into an arc than its duration lets be timed.
+    auto unshortened = planning::parameterizeTime(whole, planned.plan, time_options);
+    if (unshortened.within_acceleration_limits) timed = std::move(unshortened);
+  }
   if (!planned.plan.worlds.empty()) {
     planning::addObjectPoses(problem.robot, planned.plan.worlds, timed.path);
   }

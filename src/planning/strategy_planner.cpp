@@ -9,6 +9,7 @@
 #include "stratagem/core/error.h"
 #include "stratagem/planning/ompl_projected_planner.h"
 #include "stratagem/planning/tdcsp_rrt.h"
+#include "stratagem/planning/time_parameterization.h"
 #include "stratagem/robot/frames.h"
 #include "stratagem/robot/kinematics.h"
 #include "stratagem/strategy/decomposition.h"
@@ -177,6 +178,21 @@ bool retryable(PlanStatus status) {
          status == PlanStatus::kInvalidStart;
 }
 
+/// Whether a segment's solution is kept: options.timing_acceleration is 0, the segment's
+/// solutions were turned down `rejected` times already, or parameterizeTime times it within
+/// the limits. Otherwise counts the rejection and says why in the plan's message.
+bool keepTiming(const PlanningProblem& problem, Plan& solved, const StrategyPlanOptions& options,
+                int& rejected) {
+  if (!(options.timing_acceleration > 0) || rejected >= options.timing_rejections) return true;
+  TimeOptions timing;
+  timing.acceleration_limits = {options.timing_acceleration};
+  const TimeParameterization timed = parameterizeTime(problem, solved, timing);
+  if (timed.within_acceleration_limits) return true;
+  ++rejected;
+  solved.message = "its path cannot be timed within the limits (" + timed.message + ")";
+  return false;
+}
+
 }  // namespace
 
 robot::Scene afterGrasps(const robot::RobotModel& robot, robot::Scene scene,
@@ -238,6 +254,7 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
   // seed gives the same plan whatever the machine's load). The first segment, with nothing
   // before it to re-plan, is not capped.
   std::vector<int> returns(segments.size(), 0);
+  std::vector<int> rejected(segments.size(), 0);  // solutions turned down for their timing
   PlanStats stats;
   Plan last;
   int i = 0;
@@ -258,13 +275,17 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
                ->solve(attemptTermination(termination, count - i, iterations, stats.iterations));
     stats += last.stats;
     ++attempts[i];
-    if (last.solved()) {
+    // The last chance of this search to be solved: no budget left, or no segment before it
+    // to re-plan once its attempts are used up.
+    const bool stop = termination.shouldStop(stats.iterations);
+    const bool last_chance = stop || (i == 0 && attempts[i] >= options.attempts_per_segment);
+    if (last.solved() && (last_chance || keepTiming(problem, last, options, rejected[i]))) {
       plans[i] = std::move(last);
       ++i;
       continue;
     }
     if (count > 1) last.message = "segment " + segments[i].name + ": " + last.message;
-    if (!retryable(last.status) || termination.shouldStop(stats.iterations)) break;
+    if (!(last.solved() || retryable(last.status)) || stop) break;
     if (attempts[i] >= options.attempts_per_segment) {
       if (i == 0) break;
       attempts[i] = 0;

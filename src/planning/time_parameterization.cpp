@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,18 +62,6 @@ double scalarBound(const Eigen::VectorXd& u, const Eigen::VectorXd& bound) {
     if (u[i] != 0) s = std::min(s, bound[i] / std::abs(u[i]));
   }
   return s;
-}
-
-/// The waypoints path[from..to] without repeated configurations; a single straight piece gets
-/// its midpoint (a rest-to-rest timing needs a waypoint to turn from speeding up to slowing
-/// down). One point when the robot does not move.
-Path waypoints(const Path& path, Tick from, Tick to) {
-  Path points{path[static_cast<std::size_t>(from)]};
-  for (auto t = static_cast<std::size_t>(from) + 1; t <= static_cast<std::size_t>(to); ++t) {
-    if (path[t] != points.back()) points.push_back(path[t]);
-  }
-  if (points.size() == 2) points.insert(points.begin() + 1, 0.5 * (points[0] + points[1]));
-  return points;
 }
 
 /// Per waypoint, the speed bound the velocity limits set (0 at both ends: rest to rest).
@@ -153,6 +142,15 @@ bool lowerCaps(const Path& points, const std::vector<double>& dts, const Limits&
   return lowered;
 }
 
+/// The largest accelerationRatio over the waypoints (0 when the robot does not move).
+double worstAcceleration(const Path& points, const std::vector<double>& dts, const Limits& limits) {
+  double worst = 0;
+  for (std::size_t k = 0; !dts.empty() && k < points.size(); ++k) {
+    worst = std::max(worst, accelerationRatio(points, dts, limits, k));
+  }
+  return worst;
+}
+
 /// The rest-to-rest timing of the waypoints: the duration of each piece. Slowing every
 /// speed by c divides the accelerations by c^2, which settles what the repair rounds leave.
 std::vector<double> timePieces(const Path& points, const Limits& limits) {
@@ -164,25 +162,109 @@ std::vector<double> timePieces(const Path& points, const Limits& limits) {
     dts = pieceDurations(points, sigma);
     if (!lowerCaps(points, dts, limits, sigma, caps)) break;
   }
-  double worst = 1;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    worst = std::max(worst, accelerationRatio(points, dts, limits, k));
-  }
+  const double worst = std::max(1.0, worstAcceleration(points, dts, limits));
   for (double& dt : dts) dt *= std::sqrt(worst);
   return dts;
 }
 
-/// One segment between consecutive events, timed rest to rest.
-struct Segment {
-  Path points;              ///< its waypoints, the events' configurations first and last
-  std::vector<double> dts;  ///< the duration of each piece (none when the robot stays)
-  /// The shortest duration, seconds.
-  double duration() const {
-    double d = 0;
-    for (double dt : dts) d += dt;
-    return d;
-  }
+/// Consecutive segments between events timed as one pass, at rest at its first and last
+/// event only: one segment unless rest-to-rest timing left the event timing without a
+/// solution (see passThrough).
+struct Run {
+  std::size_t first = 0;        ///< the index of its first event
+  Path points;                  ///< its waypoints, its first and last events' configurations
+  std::vector<std::size_t> at;  ///< per event of the run, in order, the index of its waypoint
+  std::vector<double> dts;      ///< the duration of each piece (none when the robot stays)
+  /// Per event of the run, its time after the first event's departure, quanta: whole, so the
+  /// event timing can fix the inner events' times exactly.
+  std::vector<Tick> offsets;
 };
+
+/// What timing the runs reads: the plan's path, its events and the strategy's durations.
+struct RunContext {
+  const Path& path;                          ///< the plan's configurations, per tick
+  const std::vector<Tick>& events;           ///< the distinct node ticks, increasing
+  const std::vector<std::size_t>& event_of;  ///< per variable, the index of its event
+  const temporal::TemporalNetwork& network;  ///< the strategy's, in quanta
+  const Limits& limits;                      ///< the velocity and acceleration limits
+  double quantum;                            ///< seconds per quantum
+};
+
+/// The run of events first..last with its waypoints: the path's configurations between them
+/// without repeated ones. A single straight piece gets its midpoint (a rest-to-rest timing
+/// needs a waypoint to turn from speeding up to slowing down). One point when the robot does
+/// not move.
+Run runWaypoints(const RunContext& context, std::size_t first, std::size_t last) {
+  auto at = [&](std::size_t e) { return static_cast<std::size_t>(context.events[e]); };
+  Run run{first, {context.path[at(first)]}, {0}, {}, {}};
+  for (std::size_t e = first + 1; e <= last; ++e) {
+    for (std::size_t t = at(e - 1) + 1; t <= at(e); ++t) {
+      if (context.path[t] != run.points.back()) run.points.push_back(context.path[t]);
+    }
+    run.at.push_back(run.points.size() - 1);
+  }
+  if (run.points.size() == 2) {
+    run.points.insert(run.points.begin() + 1, 0.5 * (run.points[0] + run.points[1]));
+    std::replace(run.at.begin(), run.at.end(), std::size_t{1}, std::size_t{2});
+  }
+  return run;
+}
+
+/// The duration of pieces from..to - 1.
+double spanOf(const std::vector<double>& dts, std::size_t from, std::size_t to) {
+  double span = 0;
+  for (std::size_t k = from; k < to; ++k) span += dts[k];
+  return span;
+}
+
+/// Sets the run's piece durations to `pass` slowed by `stretch` and, between each two of its
+/// events, further to a whole number of quanta; its offsets to match.
+void quantise(Run& run, const std::vector<double>& pass, double stretch, double quantum) {
+  run.dts = pass;
+  run.offsets = {0};
+  for (std::size_t i = 1; i < run.at.size(); ++i) {
+    const double span = spanOf(pass, run.at[i - 1], run.at[i]);
+    const auto quanta = static_cast<Tick>(std::ceil(stretch * span / quantum));
+    run.offsets.push_back(run.offsets.back() + quanta);
+    for (std::size_t k = run.at[i - 1]; k < run.at[i]; ++k) {
+      run.dts[k] = pass[k] * static_cast<double>(quanta) * quantum / span;
+    }
+  }
+}
+
+/// The least uniform slow-down (>= 1) of a run's pass `pass` that lets every duration between
+/// two of its inner events (their times fixed by the run) reach its smallest allowed value.
+double innerStretch(const RunContext& context, const Run& run, const std::vector<double>& pass) {
+  auto inner = [&](std::size_t e) { return e > run.first && e + 1 < run.first + run.at.size(); };
+  auto time = [&](std::size_t e) { return spanOf(pass, 0, run.at[e - run.first]); };
+  double stretch = 1;
+  for (const temporal::Duration& d : context.network.durations()) {
+    const std::size_t from = context.event_of[d.from];
+    const std::size_t to = context.event_of[d.to];
+    if (!inner(from) || !inner(to) || d.allowed.empty()) continue;
+    const double least = static_cast<double>(d.allowed.intervals().front().lo) * context.quantum;
+    const double gap = time(to) - time(from);
+    if (least > 0 && gap > 0) stretch = std::max(stretch, least / gap);
+  }
+  return stretch;
+}
+
+/// Times the run as one pass, rest at its ends, slowed by innerStretch and then as much more
+/// as whole quanta between its events need: a stretch between two events slowed more than
+/// the next changes the speed at the event between them, so its acceleration is checked
+/// again. False when that does not settle within kRepairRounds.
+bool timeRun(const RunContext& context, Run& run) {
+  const std::vector<double> pass =
+      run.points.size() > 1 ? timePieces(run.points, context.limits) : std::vector<double>{};
+  double stretch = innerStretch(context, run, pass);
+  for (int round = 0; round < kRepairRounds; ++round) {
+    quantise(run, pass, stretch, context.quantum);
+    const double worst = worstAcceleration(run.points, run.dts, context.limits);
+    if (worst <= 1 + 1e-9) return true;
+    stretch *= worst;
+  }
+  return false;
+}
 
 /// The distinct node ticks, increasing.
 std::vector<Tick> eventTicks(const std::vector<Tick>& node_ticks) {
@@ -203,16 +285,65 @@ std::vector<std::size_t> eventIndices(const std::vector<Tick>& ticks,
   return indices;
 }
 
-/// The segments of the path between consecutive events, each timed rest to rest.
-std::vector<Segment> timeSegments(const Path& path, const std::vector<Tick>& events,
-                                  const Limits& limits) {
-  std::vector<Segment> segments;
-  for (std::size_t e = 0; e + 1 < events.size(); ++e) {
-    Segment segment{waypoints(path, events[e], events[e + 1]), {}};
-    if (segment.points.size() > 1) segment.dts = timePieces(segment.points, limits);
-    segments.push_back(std::move(segment));
+/// The runs of the path: each from an event the robot rests at to the next one, through the
+/// events `through` marks, timed as one pass. nullopt when a run's timing does not settle.
+std::optional<std::vector<Run>> timeRuns(const RunContext& context,
+                                         const std::vector<bool>& through) {
+  std::vector<Run> runs;
+  for (std::size_t first = 0; first + 1 < context.events.size();) {
+    std::size_t last = first + 1;
+    while (through[last]) ++last;
+    runs.push_back(runWaypoints(context, first, last));
+    if (!timeRun(context, runs.back())) return std::nullopt;
+    first = last;
   }
-  return segments;
+  return runs;
+}
+
+/// Per event, whether the robot must come to rest there: the path's first and last, and
+/// where a node grasps or releases an object or conditional arcs leave it (execution may
+/// stop there to take one).
+std::vector<bool> restEvents(const PlanningProblem& problem,
+                             const std::vector<std::size_t>& event_of, std::size_t events) {
+  std::vector<bool> rest(events, false);
+  rest.front() = rest.back() = true;
+  const strategy::StrategyGraph& strategy = problem.strategy();
+  for (temporal::VarId v = 0; v < event_of.size(); ++v) {
+    const std::string& id = problem.originalNode(v);
+    const strategy::Node* node = strategy.findNode(id);
+    const bool branches =
+        std::any_of(strategy.conditional_arcs.begin(), strategy.conditional_arcs.end(),
+                    [&](const strategy::ConditionalArc& c) { return c.from == id; });
+    if (branches || (node && (!node->attach.empty() || !node->detach.empty()))) {
+      rest[event_of[v]] = true;
+    }
+  }
+  return rest;
+}
+
+/// Marks as passed through every event that a strategy constraint of the conflict spans, from
+/// the earliest event of its variables to the latest, except those at rest; whether it
+/// marked any. (The constraints of eventProblem come after the `own` strategy ones.)
+bool passThrough(const temporal::DtpProblem& dtp, std::size_t own,
+                 const std::vector<std::size_t>& conflict, const std::vector<std::size_t>& event_of,
+                 const std::vector<bool>& rest, std::vector<bool>& through) {
+  bool marked = false;
+  for (std::size_t c : conflict) {
+    if (c >= own) continue;
+    std::size_t lo = through.size();
+    std::size_t hi = 0;
+    for (const temporal::Conjunct& conjunct : dtp.constraints[c].conjuncts) {
+      for (const temporal::DifferenceBound& b : conjunct) {
+        lo = std::min({lo, event_of[b.from], event_of[b.to]});
+        hi = std::max({hi, event_of[b.from], event_of[b.to]});
+      }
+    }
+    for (std::size_t e = lo; e <= hi && e < through.size(); ++e) {
+      marked = marked || !(rest[e] || through[e]);
+      through[e] = through[e] || !rest[e];
+    }
+  }
+  return marked;
 }
 
 /// The first step of `path` where a velocity constraint of an arc fails within the arc's
@@ -246,13 +377,13 @@ std::string brokenVelocityConstraint(const PlanningProblem& problem, const Timed
 
 /// The event timing problem (file comment). Variables: the nodes' (mapping order), then per
 /// event e its arrival n + 2e and departure n + 2e + 1. The network's own constraints come
-/// first (windows, then durations).
+/// first (windows, then durations). In a run of one segment the robot may take longer than
+/// its shortest timing; in a longer run each event comes at its offset, without a hold.
 temporal::DtpProblem eventProblem(const strategy::TemporalMapping& mapping,
                                   const std::vector<std::size_t>& event_of,
-                                  const std::vector<Segment>& segments, double quantum) {
+                                  const std::vector<Run>& runs, std::size_t events) {
   temporal::DtpProblem dtp = temporal::toDtpProblem(mapping.network);
   const std::size_t nodes = dtp.variable_count;
-  const std::size_t events = segments.size() + 1;
   dtp.variable_count = nodes + 2 * events;
   auto arrive = [nodes](std::size_t e) { return nodes + 2 * e; };
   auto depart = [nodes](std::size_t e) { return nodes + 2 * e + 1; };
@@ -262,11 +393,14 @@ temporal::DtpProblem eventProblem(const strategy::TemporalMapping& mapping,
   };
   add(arrive(0), temporal::kStartVar, 0);  // the path starts at t = 0
   add(temporal::kStartVar, arrive(0), 0);
-  for (std::size_t e = 0; e < events; ++e) {
-    add(depart(e), arrive(e), 0);  // arrive <= depart
-    if (e + 1 < events) {          // depart_e + D_e <= arrive_(e+1), D_e rounded up to the quantum
-      add(arrive(e + 1), depart(e),
-          -static_cast<Tick>(std::ceil(segments[e].duration() / quantum)));
+  for (std::size_t e = 0; e < events; ++e) add(depart(e), arrive(e), 0);  // arrive <= depart
+  for (const Run& run : runs) {
+    const temporal::VarId start = depart(run.first);
+    for (std::size_t i = 1; i < run.at.size(); ++i) {
+      const std::size_t e = run.first + i;
+      add(arrive(e), start, -run.offsets[i]);  // arrive_e >= start + offset
+      if (run.at.size() > 2) add(start, arrive(e), run.offsets[i]);
+      if (i + 1 < run.at.size()) add(arrive(e), depart(e), 0);
     }
   }
   for (temporal::VarId v = 0; v < nodes; ++v) {
@@ -296,29 +430,46 @@ void emit(TimedPath& path, double t, const Eigen::VectorXd& q) {
   path.configurations.push_back(q);
 }
 
+/// Emits the waypoints of `run` strictly between its events i and i + 1, their pass times
+/// mapped linearly onto from..to.
+void emitBetween(TimedPath& path, const Run& run, std::size_t i, double from, double to) {
+  const double span = spanOf(run.dts, run.at[i], run.at[i + 1]);
+  double t = 0;
+  for (std::size_t k = run.at[i]; k + 1 < run.at[i + 1]; ++k) {
+    t += run.dts[k];
+    emit(path, from + (to - from) * t / span, run.points[k + 1]);
+  }
+}
+
 /// The timed path of an event assignment: at each event its arrival and departure; between
-/// them each segment stretched to fill its time. The node times are the nodes' variables.
+/// two events the run's waypoints, stretched to fill their time. The node times are the
+/// nodes' variables.
 TimedPath emitPath(const PlanningProblem& problem, const Plan& solved,
-                   const std::vector<Tick>& events, const std::vector<Segment>& segments,
+                   const std::vector<Tick>& events, const std::vector<Run>& runs,
                    const std::vector<Tick>& assignment, double quantum) {
-  auto time = [&](std::size_t var) { return static_cast<double>(assignment[var]) * quantum; };
   const std::size_t nodes = problem.mapping().network.variableCount();
+  auto arrival = [&](std::size_t e) {
+    return static_cast<double>(assignment[nodes + 2 * e]) * quantum;
+  };
+  auto departure = [&](std::size_t e) {
+    return static_cast<double>(assignment[nodes + 2 * e + 1]) * quantum;
+  };
   TimedPath path;
-  for (std::size_t e = 0; e < events.size(); ++e) {
+  auto emitEvent = [&](std::size_t e) {
     const Eigen::VectorXd& q = solved.configurations[static_cast<std::size_t>(events[e])];
-    emit(path, time(nodes + 2 * e), q);
-    emit(path, time(nodes + 2 * e + 1), q);
-    if (e == segments.size() || segments[e].dts.empty()) continue;
-    const Segment& segment = segments[e];
-    const double start = time(nodes + 2 * e + 1);
-    const double stretch = (time(nodes + 2 * e + 2) - start) / segment.duration();
-    double t = 0;
-    for (std::size_t k = 1; k + 1 < segment.points.size(); ++k) {
-      t += segment.dts[k - 1];
-      emit(path, start + stretch * t, segment.points[k]);
+    emit(path, arrival(e), q);
+    emit(path, departure(e), q);
+  };
+  for (const Run& run : runs) {
+    for (std::size_t i = 0; i + 1 < run.at.size(); ++i) {
+      emitEvent(run.first + i);
+      emitBetween(path, run, i, departure(run.first + i), arrival(run.first + i + 1));
     }
   }
-  for (temporal::VarId v = 0; v < nodes; ++v) path.node_times[problem.originalNode(v)] = time(v);
+  emitEvent(events.size() - 1);
+  for (temporal::VarId v = 0; v < nodes; ++v) {
+    path.node_times[problem.originalNode(v)] = static_cast<double>(assignment[v]) * quantum;
+  }
   return path;
 }
 
@@ -338,27 +489,40 @@ TimeParameterization parameterizeTime(const PlanningProblem& problem, const Plan
   const Limits limits = limitsOf(problem.robot(), options);
   const std::vector<Tick> ticks = variableTicks(problem, solved, "parameterizeTime");
   const std::vector<Tick> events = eventTicks(ticks);
-  const std::vector<Segment> segments = timeSegments(solved.configurations, events, limits);
+  const std::vector<std::size_t> event_of = eventIndices(ticks, events);
   const strategy::TemporalMapping mapping =
       strategy::toTemporalNetwork(problem.graph(), options.time_quantum);
-  const temporal::DtpProblem dtp =
-      eventProblem(mapping, eventIndices(ticks, events), segments, options.time_quantum);
-  const temporal::DtpResult result =
-      temporal::solveDtp(dtp, Termination::iterationCap(options.search_node_cap));
-  if (result.verdict == temporal::Verdict::kInconsistent) {
-    return tickTiming(solved, "the velocity and acceleration limits leave no time assignment (" +
-                                  describeConflict(mapping, dtp, result.conflict) + ")");
+  const RunContext context{solved.configurations, events, event_of,
+                           mapping.network,       limits, options.time_quantum};
+  const std::vector<bool> rest = restEvents(problem, event_of, events.size());
+  std::vector<bool> through(events.size(), false);
+  for (;;) {
+    const std::optional<std::vector<Run>> runs = timeRuns(context, through);
+    if (!runs) {
+      return tickTiming(solved,
+                        "whole quanta between the events of a run leave an acceleration "
+                        "above its limit");
+    }
+    const temporal::DtpProblem dtp = eventProblem(mapping, event_of, *runs, events.size());
+    const temporal::DtpResult result =
+        temporal::solveDtp(dtp, Termination::iterationCap(options.search_node_cap));
+    if (result.verdict == temporal::Verdict::kInconsistent) {
+      const std::size_t own = mapping.network.windows().size() + mapping.network.durations().size();
+      if (passThrough(dtp, own, result.conflict, event_of, rest, through)) continue;
+      return tickTiming(solved, "the velocity and acceleration limits leave no time assignment (" +
+                                    describeConflict(mapping, dtp, result.conflict) + ")");
+    }
+    if (result.verdict != temporal::Verdict::kConsistent) {
+      return tickTiming(solved, "the event timing stayed undecided within " +
+                                    std::to_string(options.search_node_cap) + " search nodes");
+    }
+    TimedPath timed =
+        emitPath(problem, solved, events, *runs, result.assignment, options.time_quantum);
+    if (const std::string broken = brokenVelocityConstraint(problem, timed); !broken.empty()) {
+      return tickTiming(solved, "re-timing breaks a velocity constraint (" + broken + ")");
+    }
+    return {std::move(timed), true, {}};
   }
-  if (result.verdict != temporal::Verdict::kConsistent) {
-    return tickTiming(solved, "the event timing stayed undecided within " +
-                                  std::to_string(options.search_node_cap) + " search nodes");
-  }
-  TimedPath timed =
-      emitPath(problem, solved, events, segments, result.assignment, options.time_quantum);
-  if (const std::string broken = brokenVelocityConstraint(problem, timed); !broken.empty()) {
-    return tickTiming(solved, "re-timing breaks a velocity constraint (" + broken + ")");
-  }
-  return {std::move(timed), true, {}};
 }
 
 }  // namespace stratagem::planning

@@ -28,7 +28,9 @@ struct PlanRequest {
   double budget_s = 20;                    ///< planning time budget, seconds (and shortcutting's)
   bool shortcut = true;                    ///< shorten the path (keeps validity)
   bool retime = true;  ///< time it within velocity/acceleration limits (keeps node times valid)
-  double acceleration = 4.0;  ///< joint acceleration limit for the timing, rad/s^2
+  /// Joint acceleration limit for the timing, rad/s^2. With `retime`, the planner also turns
+  /// down segment solutions that cannot be timed within it (StrategyPlanOptions).
+  double acceleration = 4.0;
   /// Called before every segment attempt (may be empty).
   std::function<void(const planning::PlanProgress&)> progress;
   const std::atomic<bool>* cancel = nullptr;  ///< stops planning once true (may be null)
