@@ -6,6 +6,8 @@
 #include "planning_support.h"
 #include "stratagem/core/error.h"
 #include "stratagem/planning/shortcut.h"
+#include "stratagem/robot/frames.h"
+#include "stratagem/robot/kinematics.h"
 
 namespace stratagem::planning {
 namespace {
@@ -156,6 +158,68 @@ TEST(TimeParamVelocityTest, KeepsTheTickTimingWhenRetimingBreaksAVelocityConstra
   EXPECT_FALSE(timed.within_acceleration_limits);
   EXPECT_NE(timed.message.find("breaks a velocity constraint"), std::string::npos) << timed.message;
   EXPECT_EQ(timed.path.times, toTimedPath(plan).times);
+}
+
+/// A straight line from `start`: `ticks` ticks moving indices a and b by +step each.
+std::vector<Eigen::VectorXd> straightLine(const Eigen::VectorXd& start, int a, int b, double step,
+                                          int ticks) {
+  std::vector<Eigen::VectorXd> path{start};
+  for (int t = 0; t < ticks; ++t) {
+    Eigen::VectorXd q = path.back();
+    q[a] += step;
+    q[b] += step;
+    path.push_back(q);
+  }
+  return path;
+}
+
+/// post_through.yaml with `lifted`'s box centred on where `path` puts the Bottle at `tick`.
+test::PlanningData throughData(const std::vector<Eigen::VectorXd>& path, std::size_t tick) {
+  PlanningData data("tests/data/planning/post_through.yaml");
+  robot::RobotData kinematics(data.robot);
+  robot::forwardKinematics(data.robot, kinematics, path.at(tick));
+  const Eigen::Vector3d p =
+      robot::framePose(data.robot, kinematics, data.scene, "Bottle").translation();
+  strategy::Region& box = data.expanded.nodes.at(1).constraints.at(0).region;
+  box.min = {p.x() - 0.003, p.y() - 0.003, p.z() - 0.003};
+  box.max = {p.x() + 0.003, p.y() + 0.003, p.z() + 0.003};
+  return data;
+}
+
+TEST(TimeParamThroughTest, PassesThroughAnEventWhereRestToRestIsTooSlow) {
+  PlanningData plain("tests/data/planning/post_through.yaml");
+  const auto& h1 = *plain.robot.findGroup("H1");
+  const std::vector<Eigen::VectorXd> line = straightLine(plain.start, h1[1], h1[5], 0.005, 220);
+  const PlanningData data = throughData(line, 200);
+  const PlanningProblem problem(data.robot, data.scene, data.expanded, data.start, {});
+  const Plan plan = test::provenPlan(problem, line);
+  ASSERT_TRUE(plan.solved());
+  const TimeParameterization timed = parameterizeTime(problem, plan);
+  ASSERT_TRUE(timed.within_acceleration_limits) << timed.message;
+  const Eigen::VectorXd accelerations = Eigen::VectorXd::Constant(data.robot.dof(), 4.0);
+  EXPECT_LE(worstVelocityRatio(timed.path, data.robot.velocityLimits()), 1 + 1e-9);
+  EXPECT_LE(worstAccelerationRatio(timed.path, accelerations), 1 + 1e-9);
+  const double lifted = timed.path.node_times.at("lifted");
+  const double end = timed.path.node_times.at("end");
+  EXPECT_GE(end - lifted, 0.1 - 1e-9);
+  EXPECT_LE(end - lifted, 0.25 + 1e-9);
+  // The way on moves joint b so far that from rest it would take longer than 0.25 s...
+  const Eigen::VectorXd& at_lifted =
+      plan.configurations.at(static_cast<std::size_t>(plan.node_ticks.at("lifted")));
+  const auto& q = timed.path.configurations;
+  EXPECT_GT(2 * std::sqrt(std::abs(q.back()[h1[5]] - at_lifted[h1[5]]) / 4.0), 0.25);
+  // ... so the robot does not stop at `lifted`: it is there at its time, moving.
+  const auto& times = timed.path.times;
+  const auto at = std::find_if(times.begin(), times.end(),
+                               [&](double t) { return std::abs(t - lifted) < 1e-9; });
+  ASSERT_NE(at, times.end());
+  const auto k = static_cast<std::size_t>(at - times.begin());
+  ASSERT_GT(k, 0U);
+  ASSERT_LT(k + 1, q.size());
+  EXPECT_EQ(q[k], at_lifted);
+  EXPECT_NE(q[k - 1], q[k]);
+  EXPECT_NE(q[k], q[k + 1]);
+  EXPECT_TRUE(test::passesValidator(timed.path, data));
 }
 
 TEST_F(TimeParamTest, RefusesBadOptions) {
