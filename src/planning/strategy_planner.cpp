@@ -180,16 +180,15 @@ bool retryable(PlanStatus status) {
 
 /// Whether a segment's solution is kept: options.timing_acceleration is 0, the segment's
 /// solutions were turned down `rejected` times already, or parameterizeTime times it within
-/// the limits. Otherwise counts the rejection and says why in the plan's message.
-bool keepTiming(const PlanningProblem& problem, Plan& solved, const StrategyPlanOptions& options,
-                int& rejected) {
+/// the limits. Otherwise counts the rejection.
+bool keepTiming(const PlanningProblem& problem, const Plan& solved,
+                const StrategyPlanOptions& options, int& rejected) {
   if (!(options.timing_acceleration > 0) || rejected >= options.timing_rejections) return true;
   TimeOptions timing;
   timing.acceleration_limits = {options.timing_acceleration};
   const TimeParameterization timed = parameterizeTime(problem, solved, timing);
   if (timed.within_acceleration_limits) return true;
   ++rejected;
-  solved.message = "its path cannot be timed within the limits (" + timed.message + ")";
   return false;
 }
 
@@ -263,7 +262,8 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
     Tick start_tick = 0;
     for (int j = 0; j < i; ++j) start_tick += static_cast<Tick>(plans[j].configurations.size()) - 1;
     PlannerParameters parameters = options.parameters;
-    parameters.seed = options.parameters.seed + 7919 * static_cast<std::uint64_t>(attempts[i]);
+    parameters.seed = options.parameters.seed + 7919 * static_cast<std::uint64_t>(attempts[i]) +
+                      104729 * static_cast<std::uint64_t>(rejected[i]);
     const Eigen::VectorXd& from = i == 0 ? start : plans[i - 1].configurations.back();
     scenes[i] = afterGrasps(robot, i == 0 ? scene : scenes[i - 1], segments[i].start(), from);
     const PlanningProblem problem(
@@ -284,8 +284,12 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
       ++i;
       continue;
     }
+    if (last.solved()) {  // turned down for its timing: the same cap found it, so no doubling
+      --attempts[i];
+      continue;
+    }
     if (count > 1) last.message = "segment " + segments[i].name + ": " + last.message;
-    if (!(last.solved() || retryable(last.status)) || stop) break;
+    if (!retryable(last.status) || stop) break;
     if (attempts[i] >= options.attempts_per_segment) {
       if (i == 0) break;
       attempts[i] = 0;

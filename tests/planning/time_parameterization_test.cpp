@@ -48,6 +48,13 @@ double worstAccelerationRatio(const TimedPath& path, const Eigen::VectorXd& limi
   return worst;
 }
 
+/// The index of the path's first point at time t (within 1e-9 s), or the number of points.
+std::size_t pointAt(const TimedPath& path, double t) {
+  const auto at = std::find_if(path.times.begin(), path.times.end(),
+                               [&](double u) { return std::abs(u - t) < 1e-9; });
+  return static_cast<std::size_t>(at - path.times.begin());
+}
+
 /// The staircase plan of shortcut_test.cpp on post_hold.yaml (400 ticks, `lifted` at tick 200),
 /// and its shortcut (about 230 ticks: straight out in the 200 ticks the first arc must last,
 /// straight back).
@@ -105,11 +112,9 @@ TEST_F(TimeParamTest, WaitsWhereADurationLowerBoundDemands) {
   const double lifted = timed.path.node_times.at("lifted");
   EXPECT_NEAR(lifted, 2.0, 1e-9);
   const auto& times = timed.path.times;
-  const auto hold_end = std::find_if(times.begin(), times.end(),
-                                     [&](double t) { return std::abs(t - lifted) < 1e-9; });
-  ASSERT_NE(hold_end, times.end());
-  const auto k = static_cast<std::size_t>(hold_end - times.begin());
+  const std::size_t k = pointAt(timed.path, lifted);  // the hold's end
   ASSERT_GT(k, 0U);
+  ASSERT_LT(k, times.size());
   EXPECT_EQ(timed.path.configurations[k - 1], timed.path.configurations[k]);
   EXPECT_LT(times[k - 1], lifted - 0.5);
   RecordProperty("tick_timing_s", std::to_string(toTimedPath(shortened_).times.back()));
@@ -209,11 +214,7 @@ TEST(TimeParamThroughTest, PassesThroughAnEventWhereRestToRestIsTooSlow) {
   const auto& q = timed.path.configurations;
   EXPECT_GT(2 * std::sqrt(std::abs(q.back()[h1[5]] - at_lifted[h1[5]]) / 4.0), 0.25);
   // ... so the robot does not stop at `lifted`: it is there at its time, moving.
-  const auto& times = timed.path.times;
-  const auto at = std::find_if(times.begin(), times.end(),
-                               [&](double t) { return std::abs(t - lifted) < 1e-9; });
-  ASSERT_NE(at, times.end());
-  const auto k = static_cast<std::size_t>(at - times.begin());
+  const std::size_t k = pointAt(timed.path, lifted);
   ASSERT_GT(k, 0U);
   ASSERT_LT(k + 1, q.size());
   EXPECT_EQ(q[k], at_lifted);

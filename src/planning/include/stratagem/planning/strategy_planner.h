@@ -49,8 +49,9 @@ struct StrategyPlanOptions {
   /// Called before every segment attempt (may be empty).
   std::function<void(const PlanProgress&)> progress;
   /// When > 0: a joint acceleration limit, rad/s^2. A segment's solution that parameterizeTime
-  /// cannot time within it (and the URDF velocity limits) is turned down as a failed attempt,
-  /// at most `timing_rejections` times per segment; after that one is kept as it is.
+  /// cannot time within it (and the URDF velocity limits) is turned down, and the segment
+  /// planned again with another seed and the same iteration cap, at most `timing_rejections`
+  /// times per segment; after that one is kept as it is.
   double timing_acceleration = 0;
   int timing_rejections = 20;  ///< see timing_acceleration, >= 0
 };
