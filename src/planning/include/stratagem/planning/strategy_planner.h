@@ -53,7 +53,7 @@ struct StrategyPlanOptions {
   /// planned again with another seed and the same iteration cap, at most `timing_rejections`
   /// times per segment; after that one is kept as it is.
   double timing_acceleration = 0;
-  int timing_rejections = 20;  ///< see timing_acceleration, >= 0
+  int timing_rejections = 50;  ///< see timing_acceleration, >= 0
 };
 
 /// Plans `expanded` (no sub-strategies) for the robot in the scene from `start`, segment by
