@@ -9,6 +9,7 @@
 #include "stratagem/core/error.h"
 #include "stratagem/planning/ompl_projected_planner.h"
 #include "stratagem/planning/tdcsp_rrt.h"
+#include "stratagem/planning/time_parameterization.h"
 #include "stratagem/robot/frames.h"
 #include "stratagem/robot/kinematics.h"
 #include "stratagem/strategy/decomposition.h"
@@ -177,6 +178,20 @@ bool retryable(PlanStatus status) {
          status == PlanStatus::kInvalidStart;
 }
 
+/// Whether a segment's solution is kept: options.timing_acceleration is 0, the segment's
+/// solutions were turned down `rejected` times already, or parameterizeTime times it within
+/// the limits. Otherwise counts the rejection.
+bool keepTiming(const PlanningProblem& problem, const Plan& solved,
+                const StrategyPlanOptions& options, int& rejected) {
+  if (!(options.timing_acceleration > 0) || rejected >= options.timing_rejections) return true;
+  TimeOptions timing;
+  timing.acceleration_limits = {options.timing_acceleration};
+  const TimeParameterization timed = parameterizeTime(problem, solved, timing);
+  if (timed.within_acceleration_limits) return true;
+  ++rejected;
+  return false;
+}
+
 }  // namespace
 
 robot::Scene afterGrasps(const robot::RobotModel& robot, robot::Scene scene,
@@ -238,6 +253,7 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
   // seed gives the same plan whatever the machine's load). The first segment, with nothing
   // before it to re-plan, is not capped.
   std::vector<int> returns(segments.size(), 0);
+  std::vector<int> rejected(segments.size(), 0);  // solutions turned down for their timing
   PlanStats stats;
   Plan last;
   int i = 0;
@@ -246,7 +262,8 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
     Tick start_tick = 0;
     for (int j = 0; j < i; ++j) start_tick += static_cast<Tick>(plans[j].configurations.size()) - 1;
     PlannerParameters parameters = options.parameters;
-    parameters.seed = options.parameters.seed + 7919 * static_cast<std::uint64_t>(attempts[i]);
+    parameters.seed = options.parameters.seed + 7919 * static_cast<std::uint64_t>(attempts[i]) +
+                      104729 * static_cast<std::uint64_t>(rejected[i]);
     const Eigen::VectorXd& from = i == 0 ? start : plans[i - 1].configurations.back();
     scenes[i] = afterGrasps(robot, i == 0 ? scene : scenes[i - 1], segments[i].start(), from);
     const PlanningProblem problem(
@@ -258,13 +275,21 @@ Plan planStrategy(const robot::RobotModel& robot, const robot::Scene& scene,
                ->solve(attemptTermination(termination, count - i, iterations, stats.iterations));
     stats += last.stats;
     ++attempts[i];
-    if (last.solved()) {
+    // The last chance of this search to be solved: no budget left, or no segment before it
+    // to re-plan once its attempts are used up.
+    const bool stop = termination.shouldStop(stats.iterations);
+    const bool last_chance = stop || (i == 0 && attempts[i] >= options.attempts_per_segment);
+    if (last.solved() && (last_chance || keepTiming(problem, last, options, rejected[i]))) {
       plans[i] = std::move(last);
       ++i;
       continue;
     }
+    if (last.solved()) {  // turned down for its timing: the same cap found it, so no doubling
+      --attempts[i];
+      continue;
+    }
     if (count > 1) last.message = "segment " + segments[i].name + ": " + last.message;
-    if (!retryable(last.status) || termination.shouldStop(stats.iterations)) break;
+    if (!retryable(last.status) || stop) break;
     if (attempts[i] >= options.attempts_per_segment) {
       if (i == 0) break;
       attempts[i] = 0;
