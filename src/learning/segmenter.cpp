@@ -288,7 +288,7 @@ std::vector<ProbabilityRun> probabilityRuns(const std::vector<double>& p,
                                             const std::vector<double>& times,
                                             const KeyframeDetectionOptions& options) {
   if (p.size() != times.size())
-    throw UsageError("probabilityPeaks: the probabilities and times differ in length");
+    throw UsageError("keyframe events: the probabilities and times differ in length");
   const std::size_t n = p.size();
   std::vector<ProbabilityRun> runs;
   std::size_t i = 1;

@@ -5,10 +5,10 @@
 /// How it is decided (deterministic: no randomness, ties go to the earlier choice):
 /// 1. Per demonstration, the segmenter's node probability p(t) (nodeProbabilities) and its
 ///    plain detection (detectKeyframes, kept in Alignment::detected). The candidate node times
-///    are the demonstration's first and last times and every event of probabilityPeaks in
-///    between (above the threshold or not: a weak keyframe is still a peak); a node's evidence
-///    is the log-odds log(p / (1 - p)) of the event's probability, clamped to
-///    +-kMaxNodeEvidence.
+///    are the demonstration's first and last times and every event of keyframeEvents in
+///    between (above the threshold or not: a weak keyframe is still a peak), each where the
+///    demonstration rests within its run; a node's evidence is the log-odds log(p / (1 - p))
+///    of the event's strength, clamped to +-kMaxNodeEvidence.
 /// 2. K: AlignmentOptions::nodes when given; else by AlignmentOptions::node_count:
 ///    - kMajority (the default): each demonstration's own K, the K of the best evidence of its
 ///      K - 2 inner nodes (ordered, at least the detection's minimum separation apart and from
