@@ -309,7 +309,8 @@ Report check(const StrategyArg& strategy, const std::variant<Plan, Path>& trajec
 Executed execute(const StrategyArg& strategy, const std::variant<Plan, Path>& trajectory,
                  const RobotArg& robot, const SceneArg& scene, const SceneArg& world,
                  std::optional<std::uint64_t> perturb, std::uint64_t seed, bool replan,
-                 double replan_budget, const std::vector<Path>& package_paths) {
+                 double replan_budget, const std::vector<Path>& package_paths,
+                 const std::string& grip) {
   const auto* plan = std::get_if<Plan>(&trajectory);
   Executed result;
   result.problem =
@@ -319,6 +320,11 @@ Executed execute(const StrategyArg& strategy, const std::variant<Plan, Path>& tr
   result.request.options.sim.seed = seed;
   result.request.options.replan = replan;
   result.request.options.replan_budget_s = replan_budget;
+  try {
+    result.request.options.sim.grip = execution::gripNamed(grip, "grip");
+  } catch (const UsageError& e) {
+    throw py::value_error(e.what());
+  }
   if (world) {
     result.request.world_scene = std::holds_alternative<Scene>(*world)
                                      ? *std::get<Scene>(*world).scene
@@ -947,7 +953,8 @@ PYBIND11_MODULE(_stratagem, m) {
   m.def("execute", &execute, py::arg("strategy"), py::arg("trajectory"),
         py::arg("robot") = py::none(), py::arg("scene") = py::none(), py::arg("world") = py::none(),
         py::arg("perturb") = py::none(), py::arg("seed") = 1, py::arg("replan") = true,
-        py::arg("replan_budget") = 2.0, py::arg("package_paths") = std::vector<Path>{});
+        py::arg("replan_budget") = 2.0, py::arg("package_paths") = std::vector<Path>{},
+        py::arg("grip") = "weld");
   m.def("view", &view, py::arg("strategy"), py::arg("motion"), py::arg("output") = py::none(),
         py::arg("robot") = py::none(), py::arg("scene") = py::none(), py::arg("rate") = 30.0,
         py::arg("title") = "", py::arg("package_paths") = std::vector<Path>{});

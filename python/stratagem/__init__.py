@@ -133,15 +133,16 @@ def execute(strategy: Union[Strategy, PathLike], trajectory: Union[Plan, PathLik
             robot: Union[Robot, PathLike, None] = None, scene: Union[Scene, PathLike, None] = None,
             world: Union[Scene, PathLike, None] = None, perturb: Optional[int] = None,
             seed: int = 1, replan: bool = True, replan_budget: float = 2.0,
-            package_paths: Sequence[PathLike] = ()) -> Execution:
+            package_paths: Sequence[PathLike] = (), grip: str = "weld") -> Execution:
     """Runs a plan (or a trajectory file) in MuJoCo, as `stratagem execute` does.
 
     world is the world as it really is (the plan's scene by default); perturb draws one from a
-    seed (the grasped objects moved). The result has numpy samples (times, q, q_ref, forces,
+    seed (the grasped objects moved). grip is how grasps hold their objects, as `execute
+    --grip`: "weld" or "fingers" (ValueError otherwise). The result has numpy samples (times, q, q_ref, forces,
     objects), events, the monitor's margins, and success. KeyboardInterrupt stops it.
     """
     return _stratagem.execute(strategy, trajectory, robot, scene, world, perturb, seed, replan,
-                              replan_budget, [Path(p) for p in package_paths])
+                              replan_budget, [Path(p) for p in package_paths], grip)
 
 
 def view(strategy: Union[Strategy, PathLike], motion: Union[Plan, Execution, PathLike],

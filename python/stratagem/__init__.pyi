@@ -191,7 +191,7 @@ def execute(strategy: Union[Strategy, PathLike], trajectory: Union[Plan, PathLik
             robot: Union[Robot, PathLike, None] = ..., scene: Union[Scene, PathLike, None] = ...,
             world: Union[Scene, PathLike, None] = ..., perturb: Optional[int] = ...,
             seed: int = ..., replan: bool = ..., replan_budget: float = ...,
-            package_paths: Sequence[PathLike] = ...) -> Execution: ...
+            package_paths: Sequence[PathLike] = ..., grip: str = ...) -> Execution: ...
 
 def view(strategy: Union[Strategy, PathLike], motion: Union[Plan, Execution, PathLike],
          output: Optional[PathLike] = ..., robot: Union[Robot, PathLike, None] = ...,

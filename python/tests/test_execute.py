@@ -43,3 +43,14 @@ def test_execute_refuses_a_world_with_other_objects(grasp, data, tmp_path):
     with pytest.raises(stratagem.InputError) as error:
         stratagem.execute(strategy, plan, world=world)
     assert error.value.value in ("Brick", "Block")
+
+
+def test_execute_with_the_fingers_grip_and_a_bad_grip(grasp, tmp_path):
+    strategy, plan = grasp
+    run = stratagem.execute(strategy, plan, perturb=3, grip="fingers")
+    assert run.success, run.message
+    run.save(tmp_path / "fingers.execution.json")
+    document = json.loads((tmp_path / "fingers.execution.json").read_text())
+    assert document["simulator"]["grip"] == "fingers"
+    with pytest.raises(ValueError, match="grip: expected weld or fingers, got 'glue'"):
+        stratagem.execute(strategy, plan, grip="glue")

@@ -255,6 +255,7 @@ std::string execBenchJson(const std::vector<ExecExperimentResult>& results,
                               {"collision_tolerance", options.collision_tolerance},
                               {"feed_forward", options.execution.feed_forward},
                               {"preplan", options.execution.preplan},
+                              {"grip", execution::gripName(options.execution.sim.grip)},
                               {"experiments", experiments}};
   return out.dump(1) + "\n";
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stratagem/demos/demo_generator.h"
+#include "stratagem/execution/simulated_world.h"
 #include "stratagem/learning/alignment.h"
 #include "stratagem/learning/strategy_learning.h"
 #include "stratagem/planning/planning_problem.h"
@@ -128,6 +129,10 @@ int runBench(const BenchCommandOptions& options);
 /// The planner's tuning options (tick, step, projection, seed, ...), shared by the commands that
 /// plan: declares them on `cmd`, writing into `parameters`.
 void addPlannerParameters(CLI::App* cmd, planning::PlannerParameters& parameters);
+
+/// `--grip weld|fingers` (how grasps hold their objects in MuJoCo), shared by `execute` and
+/// `exec-bench`: declares it on `cmd`, writing into `sim`.
+void addGripOption(CLI::App* cmd, execution::SimOptions& sim);
 
 /// The choices of alignment and learning shared by `learn` and `learn-eval` (the node-count
 /// rule, the refinement rounds, region growth): declares them on `cmd`.

@@ -120,6 +120,7 @@ RegisteredCommand addExecBench(CLI::App& app) {
   cmd->add_flag("!--no-feed-forward", b.execution.feed_forward,
                 "Track the piecewise-linear plan with the position servo alone (the earlier "
                 "controller)");
+  addGripOption(cmd, b.execution.sim);
   cmd->add_flag("--preplan", b.execution.preplan,
                 "Plan each conditional arc's continuation ahead (as execute --preplan)");
   cmd->add_option("--json", options->json, "Write the results as JSON");

@@ -62,17 +62,34 @@ int runExecute(ExecuteOptions options) {
   return e.outcome.success ? kExitOk : kExitNegative;
 }
 
+}  // namespace
+
+void addGripOption(CLI::App* cmd, execution::SimOptions& sim) {
+  cmd->add_option_function<std::string>(
+         "--grip",
+         [&sim](const std::string& name) { sim.grip = execution::gripNamed(name, "--grip"); },
+         "How grasps hold their objects: weld (a weld equality switched on at an attach, off at "
+         "a detach) | fingers (no weld: the fingers' contacts with friction hold it, elliptic "
+         "cones, condim 4, mu 1; from the attach on, the hand joints that closed into it squeeze "
+         "with 1 N m until the detach; an object held from the start must be gripped there)")
+      ->check(CLI::IsMember({"weld", "fingers"}))
+      ->default_str("weld");
+}
+
+namespace {
+
 RegisteredCommand addExecute(CLI::App& app) {
   auto options = std::make_shared<ExecuteOptions>();
   auto* cmd = app.add_subcommand("execute", "Run a planned trajectory in MuJoCo");
   cmd->footer(
       "Builds the MuJoCo world from the robot (URDF inertials, joint limits, mimic joints as\n"
       "joint equalities, position servos with gravity compensation) and the scene (fixed\n"
-      "objects static, grasped ones free bodies, held ones welded), tracks the trajectory at the\n"
-      "control rate and walks the strategy graph: attaches and detaches at their nodes, an arc\n"
-      "into a node with conditional arcs ends as soon as the highest-priority condition holds\n"
-      "(a guard), the valid conditional arc of highest priority is taken, and the rest is\n"
-      "planned again from the simulated state after a guard, a jump or lost tracking. Every\n"
+      "objects static, grasped ones free bodies, held ones welded; with --grip fingers no weld:\n"
+      "the fingers' friction holds them), tracks the trajectory at the control rate and walks\n"
+      "the strategy graph: attaches and detaches at their nodes, an arc into a node with\n"
+      "conditional arcs ends as soon as the highest-priority condition holds (a guard), the\n"
+      "valid conditional arc of highest priority is taken, and the rest is planned again\n"
+      "from the simulated state after a guard, a jump or lost tracking. Every\n"
       "arc's constraints are monitored. --world gives the world as it really is (a scene\n"
       "file: the same objects, elsewhere); --perturb SEED draws one (the grasped objects moved\n"
       "by up to --perturb-xy across and --perturb-z up or down). Writes\n"
@@ -102,6 +119,7 @@ RegisteredCommand addExecute(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--servo-hz", e.sim.servo_hz, "Natural frequency of the joint servos, Hz")
       ->capture_default_str();
+  addGripOption(cmd, e.sim);
   cmd->add_option("--tracking-tolerance", e.tracking_tolerance,
                   "Farther from the plan than this (rad, m) triggers a replanning")
       ->capture_default_str();

@@ -160,6 +160,7 @@ class Run {
     if (options_.preplan && options_.conditional_arcs) preplanContinuations();
     reachNode(graph_.nodes.front().id);
     q_ref_ = stretch_.configurations.front();
+    node_ref_ = q_ref_;
     readSensors();
     record();
     const double control = 1 / options_.sim.control_rate_hz;
@@ -323,6 +324,21 @@ class Run {
     return replanFrom(current_, fmt::format("tracking lost by {:.3f}", off));
   }
 
+  /// The direction each hand joint closed in over the arc into the node reached now (+1, -1;
+  /// 0 for the joints that moved less than 1 mrad and those of no hand): what squeezes a grasp
+  /// made there with the fingers grip.
+  Eigen::VectorXd closing() const {
+    Eigen::VectorXd direction = Eigen::VectorXd::Zero(robot_.dof());
+    if (node_ref_.size() != q_ref_.size()) return direction;
+    for (const robot::Hand& hand : robot_.hands()) {
+      for (const int i : hand.q_indices) {
+        const double moved = q_ref_[i] - node_ref_[i];
+        if (std::abs(moved) > 1e-3) direction[i] = moved > 0 ? 1 : -1;
+      }
+    }
+    return direction;
+  }
+
   void reachNode(const std::string& id) {
     const strategy::Node& node = graph_.nodes[*graph_.nodeIndex(id)];
     const double t = sim_.time();
@@ -343,9 +359,10 @@ class Run {
         event(std::move(missed));
         continue;
       }
-      sim_.attach(a.object, a.to);
+      sim_.attach(a.object, a.to, closing());
       event(eventOf("attach", id, a.object));
     }
+    node_ref_ = q_ref_;
     known_ = planning::afterGrasps(robot_, known_, node, q);
     monitorNode(id);
     if (id == graph_.nodes.back().id) finished_ = true;
@@ -700,6 +717,7 @@ class Run {
   std::vector<std::pair<double, std::string>> pending_;  ///< (stretch time, node), earliest first
   std::string current_;
   Eigen::VectorXd q_ref_;
+  Eigen::VectorXd node_ref_;  ///< q_ref_ when the last node was reached (its arc's start)
   std::vector<Watched> watched_;
   std::vector<int> held_still_;  ///< configuration indices the last arc held still
   /// (source, target) of a conditional arc -> its continuation planned ahead

@@ -245,6 +245,27 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
+std::string gripName(Grip grip) { return grip == Grip::kFingers ? "fingers" : "weld"; }
+
+Grip gripNamed(const std::string& name, const std::string& option) {
+  if (name == "weld") return Grip::kWeld;
+  if (name == "fingers") return Grip::kFingers;
+  throw UsageError(option + ": expected weld or fingers, got '" + name + "'");
+}
+
+std::string gripContactXml(Grip grip) {
+  if (grip == Grip::kWeld) return "";
+  // MuJoCo XML reference (mujoco.readthedocs.io, XMLreference: option, geom): condim 4 adds
+  // torsional friction to the sliding friction (a soft finger's contact patch resists turning
+  // about its normal: what keeps a pinched block from pivoting about a fingertip); friction
+  // "sliding torsional rolling" is MuJoCo's default 1 0.005 0.0001 (mu 1: a rubber pad on wood
+  // or plastic; torsional 5 mm: the patch radius). Elliptic cones with impratio 10 make friction
+  // as stiff as the normal force lets it be instead of creeping (MuJoCo's Modeling chapter, and
+  // MuJoCo Menagerie's gripper scenes, e.g. robotiq_2f85, use cone="elliptic" impratio="10").
+  // solref and solimp keep MuJoCo's defaults (0.02 1; 0.9 0.95 0.001), margin 0.
+  return R"(<option cone="elliptic" impratio="10"/><default><geom condim="4" friction="1 0.005 0.0001"/></default>)";
+}
+
 void checkSimOptions(const SimOptions& o) {
   if (!(o.timestep_s > 0 && o.timestep_s <= 0.01))
     throw UsageError("simulation: the time step must lie in (0, 0.01] s");
@@ -254,6 +275,8 @@ void checkSimOptions(const SimOptions& o) {
   if (!(o.servo_hz > 0 && o.servo_hz < o.control_rate_hz / 4))
     throw UsageError("simulation: the servo frequency must lie in (0, control rate / 4)");
   if (!(o.object_density > 0)) throw UsageError("simulation: the object density must be > 0");
+  if (!(o.grip_torque >= 0 && std::isfinite(o.grip_torque)))
+    throw UsageError("simulation: the grip torque must be a finite number >= 0 N m");
   if (!(o.force_noise.minCoeff() >= 0 && o.torque_noise.minCoeff() >= 0))
     throw UsageError("simulation: sensor noise must be >= 0");
 }
@@ -269,7 +292,7 @@ std::string worldXml(const RobotModel& robot, const robot::Scene& scene,
                      xmlEscaped(robot.name()));
   out << fmt::format(R"(<option timestep="{:.17g}" gravity="0 0 {:.17g}"/>)", options.timestep_s,
                      -kGravity);
-  out << R"(<size njmax="4000" nconmax="1000"/>)";
+  out << R"(<size njmax="4000" nconmax="1000"/>)" << gripContactXml(options.grip);
   const std::string bodies = writer.bodies();
   out << "<asset>" << writer.assets() << "</asset><worldbody>" << bodies;
   for (const robot::SceneObject& object : scene.objects) {
@@ -328,6 +351,8 @@ struct SimulatedWorld::State {
     std::vector<int> below;  ///< the bodies of the subtree below the sensor, its own first
   };
   std::map<std::string, SensorAddress> sensors;
+  /// (object body, holder tip body) of every held object, found once per control period
+  std::vector<std::pair<int, int>> payloads;
   std::vector<mjtNum> jacobian;    ///< 3 x nv, row-major: a held object's centre's Jacobian
   std::vector<mjtNum> jacobian_r;  ///< 3 x nv, row-major: its rotational Jacobian
   /// A robot dof and where its reference comes from: configuration index `index` times
@@ -340,7 +365,14 @@ struct SimulatedWorld::State {
   std::vector<DofReference> dof_references;  ///< every robot dof, mimic joints included
   std::vector<mjtNum> qacc_reference;        ///< nv: the reference acceleration of every dof
   std::vector<mjtNum> inertia_torque;        ///< nv: M(q) qacc_reference
-  ReferenceState at_rest;                    ///< track(target)'s reference: target, at rest
+  /// A grasp's closing joints (the fingers grip): per configuration index the direction they
+  /// closed in (+1, -1; 0: not squeezing) and their servo targets now.
+  struct Closing {
+    Eigen::VectorXd direction;
+    Eigen::VectorXd target;
+  };
+  std::map<std::string, Closing> closings;  ///< per held object
+  ReferenceState at_rest;                   ///< track(target)'s reference: target, at rest
   Rng rng;
 
   State(const RobotModel& r, const SimOptions& o) : robot(r), options(o), rng(o.seed) {}
@@ -375,11 +407,86 @@ struct SimulatedWorld::State {
     return pose;
   }
 
+  /// Whether a weld holds `object` now (SimulatedWorld::welded).
+  bool welded(const std::string& object) const {
+    for (const robot::Manipulator& m : robot.manipulators()) {
+      if (model->eq_active[welds.at({object, m.name})]) return true;
+    }
+    return false;
+  }
+
+  /// Whether `object` is held now (SimulatedWorld::held).
+  bool holds(const std::string& object) const {
+    if (!holders.count(object)) return false;
+    return welded(object) || (options.grip == Grip::kFingers && gripped(object));
+  }
+
+  /// The normal of contact `c` of `body`, into the body (MuJoCo's frame's first row points
+  /// from geom1 to geom2).
+  Eigen::Vector3d normalInto(const mjContact& c, int body) const {
+    const double into = model->geom_bodyid[c.geom2] == body ? 1.0 : -1.0;
+    return into * Eigen::Vector3d(c.frame[0], c.frame[1], c.frame[2]);
+  }
+
+  /// Whether robot links touch `object` from opposite sides now (SimulatedWorld::gripped).
+  bool gripped(const std::string& object) const {
+    const int body = object_bodies.at(object);
+    std::vector<Eigen::Vector3d> normals;
+    for (const auto& [link, c] : deepestRobotContacts(body))
+      normals.push_back(normalInto(*c, body));
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      for (std::size_t j = i + 1; j < normals.size(); ++j)
+        if (normals[i].dot(normals[j]) < -0.5) return true;
+    return false;
+  }
+
+  /// The held objects' bodies and their holders' tip bodies: what the payload model carries
+  /// (an object the fingers grip rides with the holder's tip as a welded one does).
+  void findPayloads() {
+    payloads.clear();
+    for (const auto& [object, holder] : holders) {
+      if (holds(object)) {
+        payloads.emplace_back(object_bodies.at(object),
+                              model->eq_obj1id[welds.at({object, holder})]);
+      }
+    }
+  }
+
+  /// The deepest contact of each robot link touching `body` now (within kTouch).
+  std::map<int, const mjContact*> deepestRobotContacts(int body) const {
+    std::map<int, const mjContact*> deepest;
+    for (int k = 0; k < data->ncon; ++k) {
+      const mjContact& c = data->contact[k];
+      const int a = model->geom_bodyid[c.geom1], b = model->geom_bodyid[c.geom2];
+      const int link = a == body ? b : b == body ? a : -1;
+      if (c.dist > kTouch || !robot_bodies.count(link)) continue;
+      const mjContact*& d = deepest[link];
+      if (d == nullptr || c.dist < d->dist) d = &c;
+    }
+    return deepest;
+  }
+
+  /// The servo targets of the closing joints of every grasp (the fingers grip): each target
+  /// leads its joint by grip_torque / kp in the closing direction and never goes back, so a
+  /// finger closes until it stalls on the object and then squeezes it with grip_torque, and
+  /// does not give when the object pushes back (a BarrettHand's fingers are worm-driven: not
+  /// backdrivable).
+  void squeeze() {
+    for (auto& [object, grasp] : closings) {
+      for (Eigen::Index i = 0; i < grasp.direction.size(); ++i) {
+        const double dir = grasp.direction[i];
+        if (dir == 0) continue;
+        const double lead = options.grip_torque / model->actuator_gainprm[mjNGAIN * i];
+        const double q = data->qpos[joint_qpos[static_cast<std::size_t>(i)]];
+        grasp.target[i] = dir * std::max(dir * grasp.target[i], dir * q + lead);
+        data->ctrl[i] = grasp.target[i];
+      }
+    }
+  }
+
   /// Adds to qfrc_applied the joint torques that carry every held object's weight.
   void compensatePayloads() {
-    for (const auto& [object, holder] : holders) {
-      const int body = object_bodies.at(object);
-      const int tip = model->eq_obj1id[welds.at({object, holder})];
+    for (const auto& [body, tip] : payloads) {
       jacobian.resize(static_cast<std::size_t>(3 * model->nv));
       mj_jac(model, data, jacobian.data(), nullptr, data->xipos + 3 * body, tip);
       const double lift = model->body_mass[body] * kGravity;
@@ -392,11 +499,9 @@ struct SimulatedWorld::State {
   /// Adds to qfrc_applied the joint torques that accelerate every held object as the robot's
   /// reference acceleration moves its holder: J^T (m a, I alpha) of its centre, with
   /// (a, alpha) = J qacc_reference (the velocity product terms are left to the servo).
-  void accelerateWeldedPayloads() {
+  void accelerateHeldPayloads() {
     const auto nv = static_cast<std::size_t>(model->nv);
-    for (const auto& [object, holder] : holders) {
-      const int body = object_bodies.at(object);
-      const int tip = model->eq_obj1id[welds.at({object, holder})];
+    for (const auto& [body, tip] : payloads) {
       jacobian.resize(3 * nv);
       jacobian_r.resize(3 * nv);
       mj_jac(model, data, jacobian.data(), jacobian_r.data(), data->xipos + 3 * body, tip);
@@ -444,7 +549,14 @@ struct SimulatedWorld::State {
     for (const DofReference& r : dof_references) {
       data->qfrc_applied[r.dof] += inertia_torque[static_cast<std::size_t>(r.dof)];
     }
-    accelerateWeldedPayloads();
+    accelerateHeldPayloads();
+  }
+
+  /// Makes `holder` the holder of `object`: with the weld grip, welds them at their relative
+  /// pose now and keeps the object's geoms off the robot.
+  void grip(const std::string& object, const std::string& holder) {
+    holders[object] = holder;
+    if (options.grip == Grip::kWeld) weld(object, holder);
   }
 
   void weld(const std::string& object, const std::string& holder) {
@@ -458,7 +570,6 @@ struct SimulatedWorld::State {
     e[6] = q.w(), e[7] = q.x(), e[8] = q.y(), e[9] = q.z();
     e[10] = 1;  // torque scale
     model->eq_active[eq] = 1;
-    holders[object] = holder;
     setObjectGeoms(object, true);
   }
 };
@@ -534,7 +645,16 @@ SimulatedWorld::SimulatedWorld(const RobotModel& robot, const robot::Scene& scen
   }
   mj_forward(s.model, s.data);
   for (const robot::SceneObject& object : scene.objects) {
-    if (object.held_by) s.weld(object.name, *object.held_by);
+    if (!object.held_by) continue;
+    s.grip(object.name, *object.held_by);
+    if (!s.holds(object.name)) {  // (its closing is unknown: only a plan's arc closes a hand)
+      throw InputError(
+          {scene.file},
+          fmt::format(
+              "--grip fingers: {} does not grip {} at the start (no two links of {} touch it from "
+              "opposite sides at its grasp); only a weld can hold it there (--grip weld)",
+              *object.held_by, object.name, robot.name()));
+    }
   }
   for (const robot::Sensor& sensor : robot.sensors()) {
     const int site = s.id(mjOBJ_SITE, "sensor:" + sensor.name);
@@ -574,11 +694,14 @@ void SimulatedWorld::track(const ReferenceState& reference) {
     throw UsageError("track: a reference of the wrong size");
   }
   for (int a = 0; a < s.model->nu; ++a) s.data->ctrl[a] = reference.q[a];
+  s.findPayloads();
+  s.squeeze();
   for (int k = 0; k < s.substeps; ++k) {
     // gravity and Coriolis compensated, the held objects' weight too (the payload model), as a
     // robot's controller does; then the reference's feed-forward
-    for (const int dof_address : s.robot_dofs)
+    for (const int dof_address : s.robot_dofs) {
       s.data->qfrc_applied[dof_address] = s.data->qfrc_bias[dof_address];
+    }
     s.compensatePayloads();
     s.feedForward(reference);
     mj_step(s.model, s.data);
@@ -636,12 +759,22 @@ Wrench SimulatedWorld::sensor(const std::string& name) {
   return w;
 }
 
-void SimulatedWorld::attach(const std::string& object, const std::string& holder) {
-  if (!state_->welds.count({object, holder})) {
+void SimulatedWorld::attach(const std::string& object, const std::string& holder,
+                            const Eigen::VectorXd& closing) {
+  State& s = *state_;
+  if (!s.welds.count({object, holder})) {
     throw UsageError("attach: " + object + " cannot be held by " + holder);
   }
-  if (held(object)) detach(object);
-  state_->weld(object, holder);
+  if (closing.size() != 0 && closing.size() != s.robot.dof()) {
+    throw UsageError("attach: a closing of the wrong size");
+  }
+  if (s.holders.count(object)) detach(object);
+  s.grip(object, holder);
+  if (s.options.grip == Grip::kFingers && closing.size() != 0) {
+    Eigen::VectorXd target(closing.size());
+    for (Eigen::Index i = 0; i < target.size(); ++i) target[i] = s.data->ctrl[i];
+    s.closings[object] = {closing, target};
+  }
 }
 
 void SimulatedWorld::detach(const std::string& object) {
@@ -650,27 +783,26 @@ void SimulatedWorld::detach(const std::string& object) {
   if (holder == s.holders.end()) return;
   s.model->eq_active[s.welds.at({object, holder->second})] = 0;
   s.holders.erase(holder);
+  s.closings.erase(object);
   s.setObjectGeoms(object, false);
 }
 
 bool SimulatedWorld::touched(const std::string& object) const {
-  const State& s = *state_;
-  const auto body = s.object_bodies.find(object);
-  if (body == s.object_bodies.end()) return false;
-  for (int k = 0; k < s.data->ncon; ++k) {
-    const mjContact& c = s.data->contact[k];
-    const int a = s.model->geom_bodyid[c.geom1], b = s.model->geom_bodyid[c.geom2];
-    const bool touching = c.dist <= kTouch;
-    if (touching && ((a == body->second && s.robot_bodies.count(b)) ||
-                     (b == body->second && s.robot_bodies.count(a)))) {
-      return true;
-    }
-  }
-  return false;
+  if (!state_->object_bodies.count(object)) return false;
+  return !state_->deepestRobotContacts(state_->object_bodies.at(object)).empty();
+}
+
+bool SimulatedWorld::gripped(const std::string& object) const {
+  if (!state_->object_bodies.count(object)) return false;
+  return state_->gripped(object);
+}
+
+bool SimulatedWorld::welded(const std::string& object) const {
+  return state_->object_bodies.count(object) > 0 && state_->welded(object);
 }
 
 bool SimulatedWorld::held(const std::string& object) const {
-  return state_->holders.count(object) > 0;
+  return state_->object_bodies.count(object) > 0 && state_->holds(object);
 }
 
 const std::string& SimulatedWorld::xml() const { return state_->xml; }

@@ -1,5 +1,6 @@
 // `stratagem exec-bench` end to end, short: one run of the force grasp in a perturbed world,
-// its table and JSON; bad options exit 2.
+// its table and JSON, with the weld and with the fingers grip; bad options exit 2, and so does
+// the fingers grip for objects held from the start that no fingers enclose.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -35,6 +36,27 @@ TEST(ExecBenchCliTest, OneRunOfTheForceGraspPassesAndIsWritten) {
   EXPECT_TRUE(c.at("arc_margins").contains("arc above_object -> descend_done")) << c.dump();
 }
 
+TEST(ExecBenchCliTest, TheFingersGripLiftsTheBlockInOneRun) {
+  const TempDir dir;
+  const std::string json = (dir.path() / "exec.json").string();
+  const RunResult run = runStratagem(
+      "exec-bench --experiments C --runs 1 --seed 3 --grip fingers "
+      "--json '" +
+      json + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const auto result = nlohmann::json::parse(readFile(json));
+  EXPECT_EQ(result.at("grip"), "fingers");
+  EXPECT_EQ(result.at("experiments").at(0).at("passed"), 1) << result.dump();
+}
+
+TEST(ExecBenchCliTest, TheFingersGripRefusesObjectsHeldFromTheStart) {
+  // pour-in starts with the cup and the bottle in hands that wrap them with clearance
+  const RunResult run = runStratagem("exec-bench --experiments A --runs 1 --grip fingers");
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("does not grip"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("--grip weld"), std::string::npos) << run.err;
+}
+
 TEST(ExecBenchCliTest, BadOptionsExitTwo) {
   const RunResult unknown = runStratagem("exec-bench --experiments Z --runs 1");
   EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
@@ -44,6 +66,9 @@ TEST(ExecBenchCliTest, BadOptionsExitTwo) {
   EXPECT_NE(none.err.find("--runs"), std::string::npos) << none.err;
   const RunResult tolerance = runStratagem("exec-bench --tolerance -1 --runs 1");
   EXPECT_EQ(tolerance.exit_code, 2) << tolerance.err;
+  const RunResult grip = runStratagem("exec-bench --grip 2 --runs 1");
+  EXPECT_EQ(grip.exit_code, 2) << grip.err;
+  EXPECT_NE(grip.err.find("--grip"), std::string::npos) << grip.err;
 }
 
 }  // namespace

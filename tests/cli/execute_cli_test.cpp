@@ -48,6 +48,11 @@ TEST(ExecuteCliTest, BadInputExitsTwo) {
   const RunResult rate =
       runStratagem("execute '" + kGrasp + "' '" + plan + "' --control-rate 333 -o x.json");
   EXPECT_EQ(rate.exit_code, 2) << rate.err;
+  const RunResult grip =
+      runStratagem("execute '" + kGrasp + "' '" + plan + "' --grip glue -o x.json");
+  EXPECT_EQ(grip.exit_code, 2) << grip.err;
+  EXPECT_NE(grip.err.find("--grip"), std::string::npos) << grip.err;
+  EXPECT_NE(grip.err.find("glue"), std::string::npos) << grip.err;
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Short executions in MuJoCo, one per kind of event, each asserting on the executed state:
 // the force-grasp's conditional arc taken on sensed force (the guarded descent ending early on
 // a block higher than planned), the replanning after it, the attach's weld, a jump back when
-// no force comes; bad input exits as InputError.
+// no force comes; with the fingers grip the fingers alone lift the block, no weld on; bad input
+// exits as InputError.
 #include "stratagem/execution/executor.h"
 
 #include <gtest/gtest.h>
@@ -66,6 +67,24 @@ class ForceGraspExecution : public ::testing::Test {
   static api::PlannedStrategy* planned_;
 };
 
+/// The planned configuration at time t (linear between the plan's points).
+Eigen::VectorXd plannedAt(const planning::TimedPath& path, double t) {
+  const auto after = std::upper_bound(path.times.begin(), path.times.end(), t);
+  if (after == path.times.begin()) return path.configurations.front();
+  if (after == path.times.end()) return path.configurations.back();
+  const auto k = static_cast<std::size_t>(after - path.times.begin());
+  const double s = (t - path.times[k - 1]) / (path.times[k] - path.times[k - 1]);
+  return (1 - s) * path.configurations[k - 1] + s * path.configurations[k];
+}
+
+/// The block's pose in H1's TCP frame now.
+Eigen::Isometry3d blockInHand(const robot::RobotModel& robot, const SimulatedWorld& sim) {
+  robot::RobotData data(robot);
+  robot::forwardKinematics(robot, data, sim.configuration());
+  return robot::tcpPose(robot, data, *robot.findManipulator("H1")).inverse() *
+         sim.objectPose("Block");
+}
+
 api::Problem* ForceGraspExecution::problem_ = nullptr;
 api::PlannedStrategy* ForceGraspExecution::planned_ = nullptr;
 
@@ -86,6 +105,51 @@ TEST_F(ForceGraspExecution, TheForceTakesTheGraspArcAndTheBlockIsLifted) {
   ASSERT_EQ(attach.size(), 1u);
   EXPECT_EQ(attach.front().object, "Block");
   EXPECT_GT(lift(e), 0.05);  // lifted, and still held after the settling second
+}
+
+TEST_F(ForceGraspExecution, WithTheFingersGripTheFingersAloneLiftTheBlock) {
+  // the plan tracked up to `grasped` in a world whose block is 4 mm off across its width (one
+  // side's fingers stop short of it), the block attached there with the inner finger joints'
+  // closing, then the lift and a second at its end
+  const robot::RobotModel& robot = problem_->robot;
+  const planning::TimedPath& path = planned_->path;
+  robot::Scene world = problem_->scene;
+  for (auto& o : world.objects)
+    if (o.name == "Block")
+      o.pose.translation() += o.pose.rotation() * Eigen::Vector3d(0, -0.004, 0);
+  SimOptions options;
+  options.grip = Grip::kFingers;
+  SimulatedWorld sim(robot, world, {"Block"}, path.configurations.front(), options);
+  const double grasped = path.node_times.at("grasped"), period = 1 / options.control_rate_hz;
+  while (sim.time() < grasped) sim.track(plannedAt(path, sim.time() + period));
+  const Eigen::Vector3d before = sim.objectPose("Block").translation();
+  Eigen::VectorXd closing = Eigen::VectorXd::Zero(robot.dof());
+  const Eigen::VectorXd moved =
+      plannedAt(path, grasped) - plannedAt(path, path.node_times.at("grasp"));
+  for (const int i : robot.hands().front().q_indices)
+    if (std::abs(moved[i]) > 1e-3) closing[i] = moved[i] > 0 ? 1 : -1;
+  EXPECT_EQ(closing.cwiseAbs().sum(), 3) << "the three inner finger joints closed";
+  sim.attach("Block", "H1", closing);
+  EXPECT_FALSE(sim.welded("Block"));
+  for (int k = 0; k < 100; ++k) sim.track(plannedAt(path, grasped));  // the squeeze settles
+  EXPECT_TRUE(sim.gripped("Block"));
+  const Eigen::Isometry3d grasp = blockInHand(robot, sim);
+  const double end = path.times.back() + 1;
+  while (sim.time() < end) sim.track(plannedAt(path, sim.time() + period));
+  EXPECT_FALSE(sim.welded("Block"));
+  EXPECT_TRUE(sim.held("Block"));
+  EXPECT_GT(sim.objectPose("Block").translation().z() - before.z(), 0.05);
+  EXPECT_LT((blockInHand(robot, sim).translation() - grasp.translation()).norm(), 5e-3);
+}
+
+TEST_F(ForceGraspExecution, WithTheFingersGripTheExecutionLiftsTheBlock) {
+  ExecutionOptions options;
+  options.sim.grip = Grip::kFingers;
+  const Execution e = run(problem_->scene, options);
+  EXPECT_TRUE(e.outcome.success) << e.outcome.message;
+  ASSERT_EQ(eventsOf(e, "attach").size(), 1u);
+  EXPECT_TRUE(eventsOf(e, "attach").front().message.empty());
+  EXPECT_GT(lift(e), 0.05);
 }
 
 TEST_F(ForceGraspExecution, ABlockLowerThanPlannedIsFoundByMovingOnDown) {

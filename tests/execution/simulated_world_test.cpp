@@ -1,9 +1,11 @@
 // The MuJoCo world written from our models: it loads, holds still under gravity, senses
-// contact with the documented sign, and welds a grasped object to the hand.
+// contact with the documented sign, and welds a grasped object to the hand; with the fingers
+// grip an attach welds nothing (executor_test lifts the block with the fingers).
 #include "stratagem/execution/simulated_world.h"
 
 #include <gtest/gtest.h>
 
+#include "stratagem/core/error.h"
 #include "stratagem/robot/kinematics.h"
 
 namespace stratagem::execution {
@@ -106,6 +108,35 @@ TEST(SimulatedWorldTest, AnAttachedObjectRisesWithTheHandAndFallsWhenReleased) {
   EXPECT_LT(sim.objectPose("Block").translation().z() - before.z(), 0.01);  // back on the table
 }
 
+/// +1 on the inner finger joints of G1 (they close with rising angle), 0 elsewhere.
+Eigen::VectorXd closingFingers(const robot::RobotModel& robot) {
+  Eigen::VectorXd closing = Eigen::VectorXd::Zero(robot.dof());
+  const std::vector<int>& hand = robot.hands().front().q_indices;  // spread, F1, F2, F3
+  for (std::size_t k = 1; k < hand.size(); ++k) closing[hand[k]] = 1;
+  return closing;
+}
+
+/// Tracks from `from` to `to` in `periods` control periods, then holds `to` as long.
+void moveAndHold(SimulatedWorld& sim, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                 int periods) {
+  for (int k = 0; k < 2 * periods; ++k) {
+    const double s = std::min(1.0, static_cast<double>(k) / periods);
+    sim.track((1 - s) * from + s * to);
+  }
+}
+
+TEST(SimulatedWorldTest, WithTheFingersGripAnAttachFarFromTheBlockHoldsNothing) {
+  GraspWorld w;
+  w.options.grip = Grip::kFingers;
+  SimulatedWorld sim(w.robot, w.scene, {"Block"}, w.start, w.options);
+  const Eigen::Vector3d before = sim.objectPose("Block").translation();
+  sim.attach("Block", "H1", closingFingers(w.robot));  // the hand 25 cm above it: no weld
+  EXPECT_FALSE(sim.held("Block"));
+  moveAndHold(sim, w.start, lowered(w.robot, w.start, -0.1), 375);
+  EXPECT_FALSE(sim.welded("Block"));
+  EXPECT_LT((sim.objectPose("Block").translation() - before).norm(), 2e-3);  // still standing
+}
+
 TEST(SimulatedWorldTest, HeldObjectsStartWeldedAtTheirGrasp) {
   const robot::RobotModel robot = robot::RobotModel::load(kData + "robots/bimanual_lwr.yaml");
   const robot::Scene scene = robot::loadScene(kData + "scenes/kitchen.yaml");
@@ -119,6 +150,32 @@ TEST(SimulatedWorldTest, HeldObjectsStartWeldedAtTheirGrasp) {
       robot::tcpPose(robot, data, *robot.findManipulator(*cup.held_by)) * cup.grasp;
   for (int k = 0; k < 250; ++k) sim.track(start);
   EXPECT_LT((sim.objectPose("Cup").translation() - expected.translation()).norm(), 5e-3);
+}
+
+TEST(SimulatedWorldTest, TheFingersGripRefusesHeldObjectsTheFingersDoNotEnclose) {
+  // the bimanual start wraps the cup and the bottle with >= 6 mm clearance: no finger touches
+  const robot::RobotModel robot = robot::RobotModel::load(kData + "robots/bimanual_lwr.yaml");
+  const robot::Scene scene = robot::loadScene(kData + "scenes/kitchen.yaml");
+  SimOptions options;
+  options.grip = Grip::kFingers;
+  try {
+    const SimulatedWorld sim(robot, scene, {}, robot::startConfiguration(robot, scene), options);
+    FAIL() << "built a world whose held objects nothing holds";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--grip fingers"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not grip"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SimulatedWorldTest, GripNamesAreCheckedWithTheOptionNamed) {
+  EXPECT_EQ(gripNamed("weld", "--grip"), Grip::kWeld);
+  EXPECT_EQ(gripNamed(gripName(Grip::kFingers), "--grip"), Grip::kFingers);
+  try {
+    gripNamed("glue", "--grip");
+    FAIL() << "took glue";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "--grip: expected weld or fingers, got 'glue'");
+  }
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 ///   the piecewise-linear path and the servo alone pulls to it.
 /// - Nodes: at a node's planned time it is reached (event `node`); its attaches weld the object
 ///   to the holder where it is then, if the hand touches it (`attach`; else the event says it
-///   is not held), its detaches free it (`detach`).
+///   is not held), its detaches free it (`detach`). With the fingers grip (SimOptions::grip)
+///   no weld: the hand joints that closed over the arc into the node squeeze the object.
 /// - Safety: a sensed force above `max_force` stops the execution as a failure.
 /// - Guards: an arc into a node with conditional arcs ends as soon as the condition of that
 ///   node's highest-priority conditional arc holds on the sensed state (`guard`); when it has
