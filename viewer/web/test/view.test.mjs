@@ -114,8 +114,10 @@ for (const entry of entries) {
       assert.ok(Math.abs(shown.time - arc.start) < 1e-9, `time ${shown.time} is the start of ${key}`);
       assert.ok(shown.shaded, 'the span is shaded on the slider');
       await page.click('.timeline .play');
+      // Samples every 50 ms, at least 8 of them, until playback has moved (a loaded machine may
+      // draw the first frames late), for 10 s at most.
       const seen = [];
-      for (let k = 0; k < 8; k++) {
+      for (let k = 0; k < 200 && (k < 8 || seen.every((time) => time === arc.start)); k++) {
         await new Promise((resolve) => setTimeout(resolve, 50));
         seen.push(await page.evaluate(() => window.stratagemPage.time));
       }
