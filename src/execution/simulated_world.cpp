@@ -353,6 +353,8 @@ struct SimulatedWorld::State {
   std::map<std::string, SensorAddress> sensors;
   /// (object body, holder tip body) of every held object, found once per control period
   std::vector<std::pair<int, int>> payloads;
+  /// deepestRobotContacts' result, reused
+  mutable std::vector<std::pair<int, const mjContact*>> touching;
   std::vector<mjtNum> jacobian;    ///< 3 x nv, row-major: a held object's centre's Jacobian
   std::vector<mjtNum> jacobian_r;  ///< 3 x nv, row-major: its rotational Jacobian
   /// A robot dof and where its reference comes from: configuration index `index` times
@@ -431,12 +433,12 @@ struct SimulatedWorld::State {
   /// Whether robot links touch `object` from opposite sides now (SimulatedWorld::gripped).
   bool gripped(const std::string& object) const {
     const int body = object_bodies.at(object);
-    std::vector<Eigen::Vector3d> normals;
-    for (const auto& [link, c] : deepestRobotContacts(body))
-      normals.push_back(normalInto(*c, body));
-    for (std::size_t i = 0; i < normals.size(); ++i)
-      for (std::size_t j = i + 1; j < normals.size(); ++j)
-        if (normals[i].dot(normals[j]) < -0.5) return true;
+    const auto& contacts = deepestRobotContacts(body);
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      const Eigen::Vector3d normal = normalInto(*contacts[i].second, body);
+      for (std::size_t j = i + 1; j < contacts.size(); ++j)
+        if (normal.dot(normalInto(*contacts[j].second, body)) < -0.5) return true;
+    }
     return false;
   }
 
@@ -452,18 +454,23 @@ struct SimulatedWorld::State {
     }
   }
 
-  /// The deepest contact of each robot link touching `body` now (within kTouch).
-  std::map<int, const mjContact*> deepestRobotContacts(int body) const {
-    std::map<int, const mjContact*> deepest;
+  /// The deepest contact of each robot link touching `body` now (within kTouch), as (link,
+  /// contact), in `touching` (reused: the control loop asks this every period).
+  const std::vector<std::pair<int, const mjContact*>>& deepestRobotContacts(int body) const {
+    touching.clear();
     for (int k = 0; k < data->ncon; ++k) {
       const mjContact& c = data->contact[k];
       const int a = model->geom_bodyid[c.geom1], b = model->geom_bodyid[c.geom2];
       const int link = a == body ? b : b == body ? a : -1;
       if (c.dist > kTouch || !robot_bodies.count(link)) continue;
-      const mjContact*& d = deepest[link];
-      if (d == nullptr || c.dist < d->dist) d = &c;
+      const auto same = std::find_if(touching.begin(), touching.end(),
+                                     [link](const auto& t) { return t.first == link; });
+      if (same == touching.end())
+        touching.emplace_back(link, &c);
+      else if (c.dist < same->second->dist)
+        same->second = &c;
     }
-    return deepest;
+    return touching;
   }
 
   /// The servo targets of the closing joints of every grasp (the fingers grip): each target
