@@ -1,5 +1,7 @@
 #include "stratagem/demos/learn_eval.h"
 
+#include "stratagem/constraints/constrained_object.h"
+
 #include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
@@ -365,18 +367,12 @@ std::vector<robot::Scene> newScenes(const strategy::StrategyGraph& truth,
   return scenes;
 }
 
-/// Whether a constraint bounds a direction (an axis cone).
-bool isDirectionBound(const strategy::DomainConstraint& c) {
-  return c.quantity == Quantity::kAxisX || c.quantity == Quantity::kAxisY ||
-         c.quantity == Quantity::kAxisZ;
-}
-
 /// `narrowed`'s constraints, with the direction bounds and, on an arc from the start node,
 /// every constraint as learned.
 void keepAsLearned(std::vector<strategy::DomainConstraint>& narrowed,
                    const std::vector<strategy::DomainConstraint>& learned, bool from_start) {
   for (std::size_t c = 0; c < learned.size(); ++c)
-    if (from_start || isDirectionBound(learned[c])) narrowed[c] = learned[c];
+    if (from_start || constraints::axisOf(learned[c].quantity)) narrowed[c] = learned[c];
 }
 
 }  // namespace

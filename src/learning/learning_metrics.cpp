@@ -1,5 +1,7 @@
 #include "stratagem/learning/learning_metrics.h"
 
+#include "stratagem/constraints/constrained_object.h"
+
 #include <algorithm>
 #include <array>
 #include <boost/math/distributions/beta.hpp>
@@ -314,11 +316,6 @@ bool isMovable(Quantity quantity) {
          quantity == Quantity::kAxisZ;
 }
 
-/// The column of the rotation an axis quantity measures.
-int axisColumn(Quantity quantity) {
-  return quantity == Quantity::kAxisX ? 0 : quantity == Quantity::kAxisY ? 1 : 2;
-}
-
 /// A learned constraint tested on each allowance sample, its region made once.
 struct SampledTest {
   const strategy::DomainConstraint* constraint;
@@ -368,7 +365,7 @@ Eigen::Isometry3d bodyMotion(const PlacedRegion& truth, Quantity quantity,
                         ? Eigen::Matrix3d(truth.pose().linear() * rotationFromRpy(x.head<3>()) *
                                           entity.linear().transpose())
                         : Eigen::Quaterniond::FromTwoVectors(
-                              entity.linear().col(axisColumn(quantity)), x.head<3>())
+                              entity.linear().col(*constraints::axisOf(quantity)), x.head<3>())
                               .toRotationMatrix();
   motion.translation() = origin - motion.linear() * origin;  // turned about the origin
   return motion;
@@ -381,7 +378,7 @@ bool holdsOnPose(PlacedRegion& region, Quantity quantity, const Eigen::Isometry3
   region.frame = frame;
   if (quantity == Quantity::kPosition) return holdsVector(region, quantity, entity.translation());
   if (quantity == Quantity::kOrientation) return holdsRotation(region, entity.linear());
-  return holdsVector(region, quantity, entity.linear().col(axisColumn(quantity)));
+  return holdsVector(region, quantity, entity.linear().col(*constraints::axisOf(quantity)));
 }
 
 /// Whether every sampled test holds at sample i with the body moved by `motion`.

@@ -1,5 +1,7 @@
 #include "stratagem/learning/strategy_learning.h"
 
+#include "stratagem/constraints/constrained_object.h"
+
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
@@ -145,17 +147,10 @@ bool varies(const std::vector<Demonstration>& demos, const std::string& entity,
   });
 }
 
-std::optional<int> axisIndex(Quantity quantity) {
-  if (quantity == Quantity::kAxisX) return 0;
-  if (quantity == Quantity::kAxisY) return 1;
-  if (quantity == Quantity::kAxisZ) return 2;
-  return std::nullopt;
-}
-
 std::vector<RegionType> typesOf(Quantity quantity, const LearningOptions& options) {
   using enum RegionType;
   if (quantity == Quantity::kJoints) return {kBox};
-  if (axisIndex(quantity)) return {kCone};
+  if (constraints::axisOf(quantity)) return {kCone};
   if (quantity == Quantity::kOrientation) return {kBox};
   if (quantity == Quantity::kPosition && !options.position_cones) return {kBox, kSphere, kCylinder};
   return {kBox, kSphere, kCylinder, kCone};
@@ -261,7 +256,7 @@ RegionFitOptions fitOptions(const Learner& learner, Quantity quantity, bool node
   // A node has one value per demonstration: a box or cylinder turned to fit a handful of points
   // finds a sliver (five points nearly in a plane), so it keeps its frame's own axes. A cap
   // about a few directions is round, and keeps its fitted axis (a tilted bottle's).
-  if (node && !axisIndex(quantity)) fit.axis_aligned_slack = infinityOf<double>();
+  if (node && !constraints::axisOf(quantity)) fit.axis_aligned_slack = infinityOf<double>();
   fit.seed = options.seed;
   return fit;
 }
@@ -393,7 +388,7 @@ std::vector<Eigen::VectorXd> thinned(const std::vector<Eigen::VectorXd>& values)
 
 /// The world direction of an axis candidate at the first sample.
 Eigen::Vector3d axisDirection(const Demonstration& demo, const Candidate& c) {
-  return framePose(demo, c.object.object, 0).linear().col(*axisIndex(c.object.quantity));
+  return framePose(demo, c.object.object, 0).linear().col(*constraints::axisOf(c.object.quantity));
 }
 
 /// Whether two kept candidates constrain the same thing (the file comment's keys).
@@ -404,12 +399,12 @@ bool sameKey(const Demonstration& demo, const Candidate& a, const Candidate& b) 
   }
   if (a.body != b.body) return false;
   const auto rotation = [](const Candidate& c) {
-    return c.object.quantity == Quantity::kOrientation || axisIndex(c.object.quantity);
+    return c.object.quantity == Quantity::kOrientation || constraints::axisOf(c.object.quantity);
   };
   const bool orientation =
       a.object.quantity == Quantity::kOrientation || b.object.quantity == Quantity::kOrientation;
   if (orientation) return rotation(a) && rotation(b);  // a box fixes every axis
-  if (axisIndex(a.object.quantity) && axisIndex(b.object.quantity)) {
+  if (constraints::axisOf(a.object.quantity) && constraints::axisOf(b.object.quantity)) {
     return std::abs(axisDirection(demo, a).dot(axisDirection(demo, b))) > kSameDirectionCos;
   }
   return a.object.quantity == b.object.quantity;
@@ -462,7 +457,8 @@ Eigen::Vector3d coneAxis(const Demonstration& demo, const Scored& s) {
 }
 
 bool isAxisCone(const Scored& s) {
-  return axisIndex(s.candidate->object.quantity) && s.candidate->type == RegionType::kCone;
+  return constraints::axisOf(s.candidate->object.quantity) &&
+         s.candidate->type == RegionType::kCone;
 }
 
 /// Whether `s` is a ring on one axis of a body about a direction about which an informative
@@ -494,9 +490,10 @@ std::vector<Scored> keepInformative(const Demonstration& demo, std::vector<Score
       return sameKey(demo, *k.candidate, *s.candidate);
     });
     const auto axes = std::count_if(kept.begin(), kept.end(), [&](const Scored& k) {
-      return k.candidate->body == s.candidate->body && axisIndex(k.candidate->object.quantity);
+      return k.candidate->body == s.candidate->body &&
+             constraints::axisOf(k.candidate->object.quantity);
     });
-    const bool axis = axisIndex(s.candidate->object.quantity).has_value();
+    const bool axis = constraints::axisOf(s.candidate->object.quantity).has_value();
     if (!duplicate && !(axis && axes >= max_axes_per_body)) kept.push_back(s);
   }
   return kept;
